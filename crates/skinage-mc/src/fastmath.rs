@@ -60,8 +60,9 @@ fn series<R: Real>(x: R, d: &[f64]) -> R {
     t[0]
 }
 
-/// v rounded to the nearest integer (ties to even) for 0 ≤ v < 2^(p−2), p the mantissa bits, as
-/// a real and as the integer in the low bits of the bit pattern.
+/// v rounded to the nearest integer q (ties to even) for |v| < 2^(p−2), p the mantissa bits, as a
+/// real and as the low p − 1 bits of the bit pattern, which hold q + 2^(p−1) for q < 0 and q
+/// otherwise (so q mod 2^k for small k either way).
 #[inline(always)]
 fn round_split<R: Real>(v: R) -> (R, R::Bits) {
     let f = &R::FORMAT;
@@ -127,29 +128,32 @@ pub fn ln_1p<R: Real>(y: R) -> R {
     R::select(R::splat(LN_1P_NEAR_ZERO_MIN).le(y), ln_1p_near_zero(y), ln(R::splat(1.0) + y))
 }
 
-/// (sin θ, cos θ) for any |θ| < 2^50: θ/2π reduced to its fractional part, then
-/// [`cos_sin_turn`]; the error grows like |θ|·2^−53.
+/// (sin θ, cos θ) for any |θ| < 2^50: θ in quarter turns, 2θ/π, by [`cos_sin_quarters`]; the
+/// error grows like |θ|·2^−53.
 #[inline(always)]
 pub fn sin_cos<R: Real>(theta: R) -> (R, R) {
-    let v = theta * R::splat(1.0 / std::f64::consts::TAU);
-    let r = (v + R::splat(R::FORMAT.rounder)) - R::splat(R::FORMAT.rounder); // nearest integer
-    let floor = r - R::select(v.lt(r), R::splat(1.0), R::splat(0.0));
-    let (c, s) = cos_sin_turn(v - floor);
+    let (c, s) = cos_sin_quarters(theta * R::splat(std::f64::consts::FRAC_2_PI));
     (s, c)
 }
 
-/// (cos 2πξ, sin 2πξ) for ξ in [0, 1): 4ξ = q + r with integer q and |r| ≤ ½, θ = rπ/2, Taylor
-/// series of sin θ and cos θ (|θ| ≤ π/4) [AS64 4.3.65–66], then a rotation by q quarter turns.
+/// (cos 2πξ, sin 2πξ) for ξ in [0, 1), by [`cos_sin_quarters`] of 4ξ.
 #[inline(always)]
 pub fn cos_sin_turn<R: Real>(xi: R) -> (R, R) {
+    cos_sin_quarters(R::splat(4.0) * xi)
+}
+
+/// (cos vπ/2, sin vπ/2) for |v| < 2^(p−2) (p the mantissa bits): v = q + r with integer q and
+/// |r| ≤ ½, θ = rπ/2, Taylor series of sin θ and cos θ (|θ| ≤ π/4) [AS64 4.3.65–66], then a
+/// rotation by q quarter turns (q mod 4 from the low bits of the rounded v, also for v < 0).
+#[inline(always)]
+fn cos_sin_quarters<R: Real>(v: R) -> (R, R) {
     let f = &R::FORMAT;
-    let v = R::splat(4.0) * xi;
     let (q, q_bits) = round_split(v);
     let theta = (v - q) * R::splat(std::f64::consts::FRAC_PI_2);
     let t2 = theta * theta;
     let s = theta + theta * t2 * series(t2, lowest(&SIN_SERIES, f.sin_terms));
     let c = R::splat(1.0) - t2 * series(t2, lowest(&COS_SERIES, f.cos_terms));
-    // Quarter turns: q odd maps (c, s) to (−s, c); q = 2 or 3 negates both.
+    // Quarter turns: q odd maps (c, s) to (−s, c); q = 2 or 3 (mod 4) negates both.
     let odd = R::bits_eq(q_bits & R::bits_splat(1), R::bits_splat(1));
     let half = R::bits_eq(q_bits & R::bits_splat(2), R::bits_splat(2));
     let (a, b) = (R::select(odd, -s, c), R::select(odd, c, s));

@@ -143,11 +143,13 @@ pub struct Sheet<R> {
 }
 
 /// Outcome of [`Sheet::first_crossing`] per lane: the crossing distance where `hit`, else the
-/// distance reached; `unresolved` where the search stopped early (no crossing before `t`).
+/// distance reached; `unresolved` where the search stopped early (no crossing before `t`);
+/// where `hit`, (sin P, cos P, sin Q, cos Q) at the crossing, for [`Sheet::normal_from_trig`].
 pub struct Search<R: Real> {
     pub t: R,
     pub hit: R::Mask,
     pub unresolved: R::Mask,
+    pub trig: [R; 4],
 }
 
 impl<R: Real> Sheet<R> {
@@ -173,6 +175,7 @@ impl<R: Real> Sheet<R> {
         let (p0, q0) = (self.kx * p[0] + self.phase_x, self.ky * p[1] + self.phase_y);
         let (mut t, mut t_hit) = (t_lo, c(f64::INFINITY));
         let mut hit = c(1.0).lt(c(0.0)); // false in every lane
+        let mut trig = [c(0.0); 4];
         for _ in 0..max_iterations {
             if R::all(done) {
                 break;
@@ -184,20 +187,31 @@ impl<R: Real> Sheet<R> {
             let dh = sigma * (self.amplitude * (alpha * cp * sq + beta * sp * cq) - u[2]);
             let cross = !done & h.le(c(ON_SURFACE_MM)) & dh.lt(c(0.0));
             t_hit = R::select(cross, t, t_hit);
+            for (k, v) in [sp, cp, sq, cq].into_iter().enumerate() {
+                trig[k] = R::select(cross, v, trig[k]);
+            }
             hit = hit | cross;
             done = done | cross;
             t = R::select(done, t, t + safe_advance(h.max(c(0.0)), dh, m).max(c(MIN_ADVANCE_MM)));
             done = done | t_hi.lt(t);
         }
-        Search { t: R::select(hit, t_hit, t), hit, unresolved: !done }
+        Search { t: R::select(hit, t_hit, t), hit, unresolved: !done, trig }
     }
 
     /// Unit normal at (x, y) oriented along the travel direction `u`, and the cosine of incidence
-    /// n·u ≥ 0; the surface normal is ∇(z − z_s) = (−∂z/∂x, −∂z/∂y, 1), normalised.
+    /// n·u ≥ 0 (see [`Sheet::normal_from_trig`]).
     #[inline(always)]
     pub fn normal_along(&self, x: R, y: R, u: [R; 3]) -> ([R; 3], R) {
         let (sp, cp) = sin_cos(self.kx * x + self.phase_x);
         let (sq, cq) = sin_cos(self.ky * y + self.phase_y);
+        self.normal_from_trig([sp, cp, sq, cq], u)
+    }
+
+    /// [`Sheet::normal_along`] at the point where P = kx x + φx and Q = ky y + φy have the given
+    /// (sin P, cos P, sin Q, cos Q): the surface normal is ∇(z − z_s) = (−∂z/∂x, −∂z/∂y, 1),
+    /// normalised, with ∂z/∂x = A kx cos P sin Q and ∂z/∂y = A ky sin P cos Q [derivative of IG15 Eq. 1].
+    #[inline(always)]
+    pub fn normal_from_trig(&self, [sp, cp, sq, cq]: [R; 4], u: [R; 3]) -> ([R; 3], R) {
         let (gx, gy) = (self.amplitude * self.kx * cp * sq, self.amplitude * self.ky * sp * cq);
         let inv = R::splat(1.0) / (R::splat(1.0) + gx * gx + gy * gy).sqrt();
         let n = [-gx * inv, -gy * inv, inv];

@@ -383,6 +383,8 @@ struct Geometry {
     up: M8,
     sinusoid: M8,
     scalar: M8,
+    /// Where a sinusoid is hit: (sin P, cos P, sin Q, cos Q) of its phases there (interface.rs).
+    trig: [F8; 4],
 }
 
 /// Absorption along the segment: the weight lost, its deposit site and the weight left.
@@ -431,21 +433,52 @@ fn k_geometry(l: &Lanes, xi_path: &F8) -> Geometry {
     let mut to_top = F8::select(up & !l.top_sinusoid, to_plane, inf);
     let mut to_bot = F8::select(down & !l.bot_sinusoid, to_plane, inf);
     let mut unresolved = up & !up;
+    let mut trig = [c(0.0); 4];
     let sinusoids = l.active & (l.top_sinusoid | l.bot_sinusoid);
     if F8::any(sinusoids) {
         // Below the top surface (σ = −1), above the bottom one (σ = +1).
-        let top = l.top_sheet.first_crossing(l.pos, l.u, c(-1.0), to_scatter, l.active & l.top_sinusoid, LANE_SEARCH_ITERATIONS);
-        to_top = F8::select(top.hit, top.t, to_top);
-        let bot = l.bot_sheet.first_crossing(l.pos, l.u, c(1.0), to_scatter.min(to_top), l.active & l.bot_sinusoid, LANE_SEARCH_ITERATIONS);
-        to_bot = F8::select(bot.hit, bot.t, to_bot);
-        unresolved = top.unresolved | bot.unresolved;
+        if F8::any(l.active & l.top_sinusoid & l.bot_sinusoid) {
+            // Some layer between two sinusoids: the top one first, then the bottom one up to it.
+            let top = l.top_sheet.first_crossing(l.pos, l.u, c(-1.0), to_scatter, l.active & l.top_sinusoid, LANE_SEARCH_ITERATIONS);
+            to_top = F8::select(top.hit, top.t, to_top);
+            let bot = l.bot_sheet.first_crossing(l.pos, l.u, c(1.0), to_scatter.min(to_top), l.active & l.bot_sinusoid, LANE_SEARCH_ITERATIONS);
+            to_bot = F8::select(bot.hit, bot.t, to_bot);
+            unresolved = top.unresolved | bot.unresolved;
+            let first_top = top.hit & !bot.hit;
+            trig = [0, 1, 2, 3].map(|k| F8::select(first_top, top.trig[k], bot.trig[k]));
+        } else {
+            // At most one sinusoid per lane: one search of each lane's own, up to the plane on the
+            // other side (or the scattering site), so lanes above and below it search together.
+            let on_top = l.top_sinusoid;
+            let s = pick_sheet(on_top, &l.top_sheet, &l.bot_sheet);
+            let sigma = F8::select(on_top, c(-1.0), c(1.0));
+            let found = s.first_crossing(l.pos, l.u, sigma, to_scatter.min(to_top.min(to_bot)), sinusoids, LANE_SEARCH_ITERATIONS);
+            to_top = F8::select(found.hit & on_top, found.t, to_top);
+            to_bot = F8::select(found.hit & !on_top, found.t, to_bot);
+            unresolved = found.unresolved;
+            trig = found.trig;
+        }
     }
     let hit_top = to_top.lt(to_scatter) & to_top.le(to_bot);
     let hit_bot = to_bot.lt(to_scatter) & to_bot.lt(to_top);
     let d = F8::select(hit_top, to_top, F8::select(hit_bot, to_bot, to_scatter));
     let sinusoid = (hit_top & l.top_sinusoid) | (hit_bot & l.bot_sinusoid);
     let scalar = unresolved | d.eq(inf);
-    Geometry { fp, d, plane: F8::select(hit_top, l.z_top, l.z_bot), hit: hit_top | hit_bot, up: hit_top, sinusoid, scalar }
+    Geometry { fp, d, plane: F8::select(hit_top, l.z_top, l.z_bot), hit: hit_top | hit_bot, up: hit_top, sinusoid, scalar, trig }
+}
+
+/// Per lane, sheet `a` where `first`, else sheet `b`.
+#[inline(always)]
+fn pick_sheet(first: M8, a: &Sheet<F8>, b: &Sheet<F8>) -> Sheet<F8> {
+    let pick = |x: F8, y: F8| F8::select(first, x, y);
+    Sheet {
+        z_mean: pick(a.z_mean, b.z_mean),
+        amplitude: pick(a.amplitude, b.amplitude),
+        kx: pick(a.kx, b.kx),
+        ky: pick(a.ky, b.ky),
+        phase_x: pick(a.phase_x, b.phase_x),
+        phase_y: pick(a.phase_y, b.phase_y),
+    }
 }
 
 /// Absorption along the segment and its deposit site by inversion (see photon.rs, rng.rs).
@@ -519,18 +552,7 @@ fn k_boundary(l: &Lanes, g: &Geometry, spun: &[F8; 3], xi_fresnel: &F8) -> Turn 
     let mut n = [c(0.0), c(0.0), F8::select(u[2].lt(c(0.0)), c(-1.0), c(1.0))];
     let mut cos_i = u[2].abs();
     if F8::any(g.sinusoid) {
-        let (x, y) = (l.pos[0] + u[0] * g.d, l.pos[1] + u[1] * g.d);
-        let pick = |a: F8, b: F8| F8::select(g.up, a, b);
-        let (t, b) = (&l.top_sheet, &l.bot_sheet);
-        let sheet = Sheet {
-            z_mean: pick(t.z_mean, b.z_mean),
-            amplitude: pick(t.amplitude, b.amplitude),
-            kx: pick(t.kx, b.kx),
-            ky: pick(t.ky, b.ky),
-            phase_x: pick(t.phase_x, b.phase_x),
-            phase_y: pick(t.phase_y, b.phase_y),
-        };
-        let (ns, cs) = sheet.normal_along(x, y, u);
+        let (ns, cs) = pick_sheet(g.up, &l.top_sheet, &l.bot_sheet).normal_from_trig(g.trig, u);
         n = [F8::select(g.sinusoid, ns[0], n[0]), F8::select(g.sinusoid, ns[1], n[1]), F8::select(g.sinusoid, ns[2], n[2])];
         cos_i = F8::select(g.sinusoid, cs, cos_i);
     }
