@@ -222,16 +222,15 @@ impl<R: Real> Sheet<R> {
 }
 
 /// Smallest positive τ with h + h'τ − Mτ²/2 = 0 (h ≥ 0, M ≥ 0): the advance that is certain not to
-/// pass a root of the clearance. Written in the two cancellation-free forms; infinite when the
-/// bound never reaches zero (M = 0, h' ≥ 0).
+/// pass a root of the clearance. Written in its two cancellation-free forms, (h' + D)/M moving
+/// away (h' > 0) and 2h/(D − h') moving toward the surface, D = √(h'² + 2Mh), as one division;
+/// infinite when the bound never reaches zero (M = 0, h' > 0). (A vertical ray has M = 0 and
+/// h' = ∓uz ≠ 0, so 0/0 cannot occur.)
 #[inline(always)]
 fn safe_advance<R: Real>(h: R, dh: R, m: R) -> R {
-    let zero = R::splat(0.0);
     let disc = (dh * dh + R::splat(2.0) * m * h).sqrt();
-    let away = R::select(zero.lt(m), (dh + disc) / m, R::splat(f64::INFINITY));
-    let denom = disc - dh;
-    let toward = R::select(zero.lt(denom), R::splat(2.0) * h / denom, zero);
-    R::select(zero.lt(dh), away, toward)
+    let away = R::splat(0.0).lt(dh);
+    R::select(away, dh + disc, R::splat(2.0) * h) / R::select(away, m, disc - dh)
 }
 
 #[cfg(test)]

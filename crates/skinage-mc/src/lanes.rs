@@ -40,6 +40,7 @@ use crate::tally::{PhotonSums, Tally};
 /// Iterations of the lanes' joint interface search; a lane not settled by then (a near-tangent ray)
 /// finishes its step in the scalar tracer, so the other lanes do not wait for it. 16 rather than
 /// fewer: a scalar step costs more than the extra vector iterations (issue-3 corrugated benchmark).
+/// (0 hands every step near a sinusoid to the scalar tracer: the cross-check in the tests.)
 const LANE_SEARCH_ITERATIONS: usize = 16;
 /// |g| below which scattering is isotropic (as in phase.rs).
 const G_ISOTROPIC: f64 = 1e-6;
@@ -148,6 +149,8 @@ struct Lanes<'m> {
     bot_sheet: Sheet<F8>,
     top_exit: M8,
     bot_exit: M8,
+    /// Rounds of the vector interface search before a lane goes scalar.
+    search_iterations: usize,
     layer: [usize; W],
     /// Segments travelled (whole numbers, exact in f64) and weight absorbed by each packet.
     segments: F8,
@@ -160,7 +163,7 @@ struct Lanes<'m> {
 
 impl<'m> Lanes<'m> {
     /// The lanes of batch `batch`: lane j draws from stream batch·W + j.
-    fn new(m: &'m Medium, roulette: Roulette, seed: u64, batch: u64, tally: &Tally) -> Self {
+    fn new(m: &'m Medium, roulette: Roulette, seed: u64, batch: u64, search_iterations: usize, tally: &Tally) -> Self {
         let mut rng = [U8([0; W]); 4];
         for j in 0..W {
             let s = stream_state(seed, batch * W as u64 + j as u64);
@@ -194,6 +197,7 @@ impl<'m> Lanes<'m> {
             bot_sheet: Sheet { z_mean: z, amplitude: z, kx: z, ky: z, phase_x: z, phase_y: z },
             top_exit: no,
             bot_exit: no,
+            search_iterations,
             layer: [0; W],
             segments: z,
             absorbed: z,
@@ -439,9 +443,9 @@ fn k_geometry(l: &Lanes, xi_path: &F8) -> Geometry {
         // Below the top surface (σ = −1), above the bottom one (σ = +1).
         if F8::any(l.active & l.top_sinusoid & l.bot_sinusoid) {
             // Some layer between two sinusoids: the top one first, then the bottom one up to it.
-            let top = l.top_sheet.first_crossing(l.pos, l.u, c(-1.0), to_scatter, l.active & l.top_sinusoid, LANE_SEARCH_ITERATIONS);
+            let top = l.top_sheet.first_crossing(l.pos, l.u, c(-1.0), to_scatter, l.active & l.top_sinusoid, l.search_iterations);
             to_top = F8::select(top.hit, top.t, to_top);
-            let bot = l.bot_sheet.first_crossing(l.pos, l.u, c(1.0), to_scatter.min(to_top), l.active & l.bot_sinusoid, LANE_SEARCH_ITERATIONS);
+            let bot = l.bot_sheet.first_crossing(l.pos, l.u, c(1.0), to_scatter.min(to_top), l.active & l.bot_sinusoid, l.search_iterations);
             to_bot = F8::select(bot.hit, bot.t, to_bot);
             unresolved = top.unresolved | bot.unresolved;
             let first_top = top.hit & !bot.hit;
@@ -452,7 +456,7 @@ fn k_geometry(l: &Lanes, xi_path: &F8) -> Geometry {
             let on_top = l.top_sinusoid;
             let s = pick_sheet(on_top, &l.top_sheet, &l.bot_sheet);
             let sigma = F8::select(on_top, c(-1.0), c(1.0));
-            let found = s.first_crossing(l.pos, l.u, sigma, to_scatter.min(to_top.min(to_bot)), sinusoids, LANE_SEARCH_ITERATIONS);
+            let found = s.first_crossing(l.pos, l.u, sigma, to_scatter.min(to_top.min(to_bot)), sinusoids, l.search_iterations);
             to_top = F8::select(found.hit & on_top, found.t, to_top);
             to_bot = F8::select(found.hit & !on_top, found.t, to_bot);
             unresolved = found.unresolved;
@@ -621,8 +625,8 @@ macro_rules! tracer_for {
             use super::*;
             $(#[target_feature(enable = $features)])?
             #[inline(never)]
-            pub(super) unsafe fn trace(m: &Medium, roulette: Roulette, seed: u64, batch: u64, photons: u64, tally: &mut Tally) {
-                trace_lanes(m, roulette, seed, batch, photons, tally)
+            pub(super) unsafe fn trace(m: &Medium, roulette: Roulette, seed: u64, batch: u64, photons: u64, search_iterations: usize, tally: &mut Tally) {
+                trace_lanes(m, roulette, seed, batch, photons, search_iterations, tally)
             }
         }
     };
@@ -637,26 +641,31 @@ tracer_for!(portable);
 /// Traces `photons` photons of batch `batch` through the lanes, into `tally`, with the widest
 /// instruction set the processor has.
 pub fn trace_batch(m: &Medium, roulette: Roulette, seed: u64, batch: u64, photons: u64, tally: &mut Tally) {
+    trace_batch_searching(m, roulette, seed, batch, photons, LANE_SEARCH_ITERATIONS, tally)
+}
+
+/// [`trace_batch`] with `search_iterations` rounds of the vector interface search.
+fn trace_batch_searching(m: &Medium, roulette: Roulette, seed: u64, batch: u64, photons: u64, search_iterations: usize, tally: &mut Tally) {
     #[cfg(target_arch = "x86_64")]
     {
         use std::arch::is_x86_feature_detected as has;
         // SAFETY: each tracer runs only where the processor has the features it was compiled for.
         if has!("avx512f") && has!("avx512dq") && has!("avx512vl") {
-            return unsafe { avx512::trace(m, roulette, seed, batch, photons, tally) };
+            return unsafe { avx512::trace(m, roulette, seed, batch, photons, search_iterations, tally) };
         }
         if has!("avx2") {
-            return unsafe { avx2::trace(m, roulette, seed, batch, photons, tally) };
+            return unsafe { avx2::trace(m, roulette, seed, batch, photons, search_iterations, tally) };
         }
     }
     // SAFETY: the portable tracer needs no extra features.
-    unsafe { portable::trace(m, roulette, seed, batch, photons, tally) }
+    unsafe { portable::trace(m, roulette, seed, batch, photons, search_iterations, tally) }
 }
 
 /// The batch loop: full lanes while photons are left (a finished lane takes the next photon),
 /// each step vector first, then the per-lane work.
 #[inline(always)]
-fn trace_lanes(m: &Medium, roulette: Roulette, seed: u64, batch: u64, photons: u64, tally: &mut Tally) {
-    let mut lanes = Lanes::new(m, roulette, seed, batch, tally);
+fn trace_lanes(m: &Medium, roulette: Roulette, seed: u64, batch: u64, photons: u64, search_iterations: usize, tally: &mut Tally) {
+    let mut lanes = Lanes::new(m, roulette, seed, batch, search_iterations, tally);
     let mut launched = 0;
     for j in 0..W {
         if launched < photons {
@@ -667,5 +676,44 @@ fn trace_lanes(m: &Medium, roulette: Roulette, seed: u64, batch: u64, photons: u
     while lanes.active.bits() != 0 {
         let o = k_step(&mut lanes);
         lanes.finish_lanes(&o, photons, &mut launched, tally);
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::config::Grid;
+    use crate::stack::{Interface, Layer, Stack};
+
+    /// Rd, Tt, A with their standard errors over `batches` batches of the issue-3 five-layer skin
+    /// stack with its corrugated junction (A 0.04 mm, period 0.15 mm).
+    fn skin_with_junction(search_iterations: usize, seed: u64, batches: u64) -> [(f64, f64); 3] {
+        let l = |eta, mu_a_per_mm, mu_s_per_mm, thickness_mm| Layer { eta, mu_a_per_mm, mu_s_per_mm, g: 0.0, thickness_mm };
+        let layers = vec![l(1.53, 0.2, 6.0, 0.02), l(1.34, 0.8, 6.0, 0.08), l(1.395, 0.25, 3.5, 0.18), l(1.39, 0.15, 3.0, 1.82), l(1.44, 0.03, 1.5, 5.9)];
+        let dej = Interface::Sinusoidal { amplitude_mm: 0.04, period_x_mm: 0.15, period_y_mm: 0.15, phase_x: 0.3, phase_y: 1.1 };
+        let stack = Stack::new(layers, 1.0, 1.0, vec![Interface::Planar, dej, Interface::Planar, Interface::Planar]).unwrap();
+        let m = Medium::new(&stack).unwrap();
+        let grid = Grid { dz_mm: 0.01, nz: 10, dr_mm: 0.01, nr: 10, na: 1 };
+        let mut total = Tally::new(grid, m.n_layers(), false, false);
+        for k in 0..batches {
+            let mut t = Tally::new(grid, m.n_layers(), false, false);
+            trace_batch_searching(&m, Roulette { weight_threshold: 1e-4, chance: 0.1 }, seed, k, 10_000, search_iterations, &mut t);
+            total.fold(t);
+        }
+        let r = total.to_result(m.r_specular);
+        [(r.r_diffuse, r.r_diffuse_stderr), (r.t_total, r.t_total_stderr), (r.a_total, r.a_total_stderr)]
+    }
+
+    #[test]
+    fn vector_interface_search_agrees_with_the_scalar_tracer() {
+        // The lanes' root search against the scalar tracer's (every step near the junction taken
+        // one by one), on the stack where a miscompiled search was seen (docs/transport.md):
+        // independent seeds, 2e5 photons each, within 4 combined s.e.
+        let vector = skin_with_junction(LANE_SEARCH_ITERATIONS, 3, 20);
+        let scalar = skin_with_junction(0, 4, 20);
+        for (name, ((a, sa), (b, sb))) in ["Rd", "Tt", "A"].iter().zip(vector.iter().zip(&scalar)) {
+            let se = (sa * sa + sb * sb).sqrt();
+            assert!((a - b).abs() <= 4.0 * se, "{name}: vector {a} vs scalar {b} ({:.1} s.e.)", (a - b).abs() / se);
+        }
     }
 }

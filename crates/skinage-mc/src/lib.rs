@@ -12,6 +12,18 @@
 //! (tally.rs) are folded in batch order and scaled to a [`RunResult`]. Absorption is applied
 //! along the path (photon.rs docs), so exit records allow exact re-weighting for other μa.
 
+// With AVX-512 enabled for the whole crate (e.g. RUSTFLAGS="-C target-cpu=native" on an AVX-512
+// processor), rustc 1.95 at opt-level 3 was seen to miscompile the lanes' interface search: Rd of
+// the issue-3 corrugated skin stack came out 0.22-0.25 instead of 0.303 (lanes.rs test
+// `vector_interface_search_agrees_with_the_scalar_tracer` fails that way; docs/transport.md). The
+// engine picks AVX-512 at run time anyway, so such builds are refused rather than trusted.
+#[cfg(all(target_arch = "x86_64", target_feature = "avx512f"))]
+compile_error!(
+    "skinage-mc must not be built with AVX-512 enabled crate-wide (such as -C target-cpu=native on an AVX-512 \
+     processor): that build was seen to give wrong corrugated-interface results. Build without it; the engine \
+     selects AVX-512 at run time (see docs/transport.md)."
+);
+
 pub mod config;
 pub mod error;
 pub mod fastmath;
