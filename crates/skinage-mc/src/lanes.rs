@@ -30,7 +30,9 @@
 
 use crate::fastmath::{cos_sin_turn, ln, ln_1p, ln_1p_near_zero, one_minus_exp_neg, LN_1P_NEAR_ZERO_MIN};
 use crate::fresnel::reflectance_cos;
-use crate::interface::{Sheet, Surface};
+#[cfg(target_arch = "x86_64")]
+use crate::avx512::{ZMask, Z8};
+use crate::interface::{Search, Sheet, Surface};
 use crate::medium::Medium;
 use crate::photon::{step, Photon, Roulette, MAX_SEGMENTS};
 use crate::rng::{next, stream_state, unit, PhotonRng};
@@ -423,7 +425,7 @@ fn k_draw(rng: &mut [U8; 4]) -> [F8; 6] {
 /// "step size", "hit boundary"]: a plane by MCML's formula, a sinusoid by the lanes' joint root
 /// search (interface.rs). A search that stops early, or a step without end, goes scalar.
 #[inline(always)]
-fn k_geometry(l: &Lanes, xi_path: &F8) -> Geometry {
+unsafe fn k_geometry<K: SearchKernel>(l: &Lanes, xi_path: &F8) -> Geometry {
     let c = F8::splat;
     let (z, uz) = (l.pos[2], l.u[2]);
     // s = −ln ξ' with ξ' = 1 − ξ in [2^−52, 1], in single precision (module docs): finite always.
@@ -443,9 +445,9 @@ fn k_geometry(l: &Lanes, xi_path: &F8) -> Geometry {
         // Below the top surface (σ = −1), above the bottom one (σ = +1).
         if F8::any(l.active & l.top_sinusoid & l.bot_sinusoid) {
             // Some layer between two sinusoids: the top one first, then the bottom one up to it.
-            let top = l.top_sheet.first_crossing(l.pos, l.u, c(-1.0), to_scatter, l.active & l.top_sinusoid, l.search_iterations);
+            let top = K::first_crossing(&l.top_sheet, l.pos, l.u, c(-1.0), to_scatter, l.active & l.top_sinusoid, l.search_iterations);
             to_top = F8::select(top.hit, top.t, to_top);
-            let bot = l.bot_sheet.first_crossing(l.pos, l.u, c(1.0), to_scatter.min(to_top), l.active & l.bot_sinusoid, l.search_iterations);
+            let bot = K::first_crossing(&l.bot_sheet, l.pos, l.u, c(1.0), to_scatter.min(to_top), l.active & l.bot_sinusoid, l.search_iterations);
             to_bot = F8::select(bot.hit, bot.t, to_bot);
             unresolved = top.unresolved | bot.unresolved;
             let first_top = top.hit & !bot.hit;
@@ -456,7 +458,7 @@ fn k_geometry(l: &Lanes, xi_path: &F8) -> Geometry {
             let on_top = l.top_sinusoid;
             let s = pick_sheet(on_top, &l.top_sheet, &l.bot_sheet);
             let sigma = F8::select(on_top, c(-1.0), c(1.0));
-            let found = s.first_crossing(l.pos, l.u, sigma, to_scatter.min(to_top.min(to_bot)), sinusoids, l.search_iterations);
+            let found = K::first_crossing(&s, l.pos, l.u, sigma, to_scatter.min(to_top.min(to_bot)), sinusoids, l.search_iterations);
             to_top = F8::select(found.hit & on_top, found.t, to_top);
             to_bot = F8::select(found.hit & !on_top, found.t, to_bot);
             unresolved = found.unresolved;
@@ -608,9 +610,9 @@ fn k_commit(l: &mut Lanes, g: &Geometry, a: &Absorption, t: &Turn, xi_roulette: 
 /// The vector part of one step (see the module docs): draw, geometry, absorption, spin, the
 /// boundary and the write-back, inlined into one function per instruction set.
 #[inline(always)]
-fn k_step(l: &mut Lanes) -> Outcome {
+unsafe fn k_step<K: SearchKernel>(l: &mut Lanes) -> Outcome {
     let xi = k_draw(&mut l.rng);
-    let g = k_geometry(l, &xi[0]);
+    let g = k_geometry::<K>(l, &xi[0]);
     let a = k_absorb(&l.mu_a, &l.inv_mu_a, &g.d, &l.w, &xi[1], &l.pos, &l.u);
     let spun = if l.isotropic { k_spin_isotropic(&l.g, &xi[2], &xi[3], &l.u) } else { k_spin(&l.g, &xi[2], &xi[3], &l.u) };
     let t = k_boundary(l, &g, &spun, &xi[4]);
@@ -620,23 +622,57 @@ fn k_step(l: &mut Lanes) -> Outcome {
 /// Stamps out the batch tracer for one instruction set: the lane loop, its vector step and the
 /// per-lane work, all compiled for that set (every operation is exact, so all give the same bits).
 macro_rules! tracer_for {
-    ($name:ident $(, $features:literal)?) => {
+    ($name:ident, $search:ty $(, $features:literal)?) => {
         mod $name {
             use super::*;
             $(#[target_feature(enable = $features)])?
             #[inline(never)]
             pub(super) unsafe fn trace(m: &Medium, roulette: Roulette, seed: u64, batch: u64, photons: u64, search_iterations: usize, tally: &mut Tally) {
-                trace_lanes(m, roulette, seed, batch, photons, search_iterations, tally)
+                trace_lanes::<$search>(m, roulette, seed, batch, photons, search_iterations, tally)
             }
         }
     };
 }
 
 #[cfg(target_arch = "x86_64")]
-tracer_for!(avx512, "avx512f,avx512dq,avx512vl,avx2");
+tracer_for!(avx512, RegisterSearch, "avx512f,avx512dq,avx512vl,avx2");
 #[cfg(target_arch = "x86_64")]
-tracer_for!(avx2, "avx2");
-tracer_for!(portable);
+tracer_for!(avx2, ArraySearch, "avx2");
+tracer_for!(portable, ArraySearch);
+
+/// How a tracer runs the lanes' interface root search ([`Sheet::first_crossing`]).
+trait SearchKernel {
+    /// # Safety
+    /// The processor must have the instruction set the kernel uses.
+    unsafe fn first_crossing(s: &Sheet<F8>, p: [F8; 3], u: [F8; 3], sigma: F8, t_max: F8, search: M8, iterations: usize) -> Search<F8>;
+}
+
+/// The search on the array form `F8`, for any instruction set.
+struct ArraySearch;
+
+impl SearchKernel for ArraySearch {
+    #[inline(always)]
+    unsafe fn first_crossing(s: &Sheet<F8>, p: [F8; 3], u: [F8; 3], sigma: F8, t_max: F8, search: M8, iterations: usize) -> Search<F8> {
+        s.first_crossing(p, u, sigma, t_max, search, iterations)
+    }
+}
+
+/// The same search, with the same operations, on AVX-512 registers (avx512.rs): the array form's
+/// search loop is compiled into mixed 128/256/512-bit code, this one into 512-bit code only.
+#[cfg(target_arch = "x86_64")]
+struct RegisterSearch;
+
+#[cfg(target_arch = "x86_64")]
+impl SearchKernel for RegisterSearch {
+    #[inline(always)]
+    unsafe fn first_crossing(s: &Sheet<F8>, p: [F8; 3], u: [F8; 3], sigma: F8, t_max: F8, search: M8, iterations: usize) -> Search<F8> {
+        // SAFETY: the caller guarantees AVX-512F/DQ (this kernel runs in the AVX-512 tracer only).
+        let z = |x: F8| unsafe { Z8::load(&x) };
+        let sheet = Sheet { z_mean: z(s.z_mean), amplitude: z(s.amplitude), kx: z(s.kx), ky: z(s.ky), phase_x: z(s.phase_x), phase_y: z(s.phase_y) };
+        let r = sheet.first_crossing(p.map(z), u.map(z), z(sigma), z(t_max), ZMask::from_m8(search), iterations);
+        Search { t: r.t.store(), hit: r.hit.to_m8(), unresolved: r.unresolved.to_m8(), trig: r.trig.map(Z8::store) }
+    }
+}
 
 /// Traces `photons` photons of batch `batch` through the lanes, into `tally`, with the widest
 /// instruction set the processor has.
@@ -664,7 +700,7 @@ fn trace_batch_searching(m: &Medium, roulette: Roulette, seed: u64, batch: u64, 
 /// The batch loop: full lanes while photons are left (a finished lane takes the next photon),
 /// each step vector first, then the per-lane work.
 #[inline(always)]
-fn trace_lanes(m: &Medium, roulette: Roulette, seed: u64, batch: u64, photons: u64, search_iterations: usize, tally: &mut Tally) {
+fn trace_lanes<K: SearchKernel>(m: &Medium, roulette: Roulette, seed: u64, batch: u64, photons: u64, search_iterations: usize, tally: &mut Tally) {
     let mut lanes = Lanes::new(m, roulette, seed, batch, search_iterations, tally);
     let mut launched = 0;
     for j in 0..W {
@@ -674,7 +710,8 @@ fn trace_lanes(m: &Medium, roulette: Roulette, seed: u64, batch: u64, photons: u
         }
     }
     while lanes.active.bits() != 0 {
-        let o = k_step(&mut lanes);
+        // SAFETY: the tracer that instantiates K runs only where K's instruction set is available.
+        let o = unsafe { k_step::<K>(&mut lanes) };
         lanes.finish_lanes(&o, photons, &mut launched, tally);
     }
 }

@@ -24,6 +24,8 @@ compile_error!(
      selects AVX-512 at run time (see docs/transport.md)."
 );
 
+#[cfg(target_arch = "x86_64")]
+mod avx512;
 pub mod config;
 pub mod error;
 pub mod fastmath;
