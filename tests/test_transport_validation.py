@@ -94,8 +94,11 @@ MCML_GARDNER_A_L = [0.2614, 0.1488, 0.2314]  # 4 digits; 0.1 mm bins align with 
 
 @pytest.fixture(scope="module")
 def runs():
-    """Ten independent Gardner runs of 10^5 photons (10^6 in all, as MCML's)."""
-    return [run(GARDNER, 100_000, seed=100 + k, grid=COARSE) for k in range(10)]
+    """Forty independent Gardner runs of 25 000 photons (10^6 in all, as MCML's). Forty rather than
+    ten: a batch-means s.e. then has 39 degrees of freedom, so a 4.5 s.e. bound over the ~130 bins
+    of the profiles keeps its Gaussian meaning (with 9, Student's t would exceed it in some bin in
+    about one run in six by chance alone)."""
+    return [run(GARDNER, 25_000, seed=100 + k, grid=COARSE) for k in range(40)]
 
 
 class TestGardnerThreeLayers:
