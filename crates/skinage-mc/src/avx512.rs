@@ -6,14 +6,17 @@
 //! √, ordered comparisons, blends, integer bit moves; no fused multiply-add), so the shared
 //! formulas give the same bits with either type.
 //!
-//! Safety: the methods call AVX-512F/DQ intrinsics. A `Z8` is only made by [`Z8::load`], which is
-//! `unsafe` and may only be called where the processor has AVX-512F and AVX-512DQ (the AVX-512
-//! tracer of lanes.rs, chosen at run time after detection).
+//! Safety: every method executes AVX-512F/DQ instructions, so these types may only be used where
+//! the processor has them. The module is private to the crate and its only user is lanes.rs's
+//! `RegisterSearch`, an `unsafe` kernel that only the AVX-512 tracer calls, after run-time
+//! detection; [`Z8::load`], the way in from the array form, is `unsafe` to mark that contract.
 
 use std::arch::x86_64::*;
 use std::ops::{Add, BitAnd, BitOr, Div, Mul, Neg, Not, Shl, Shr, Sub};
 
 use crate::simd::{Format, Real, DOUBLE, F8, M8, W};
+
+const _: () = assert!(W == 8, "a Z8 holds eight f64 lanes");
 
 /// Eight f64 lanes in one AVX-512 register.
 #[derive(Clone, Copy, Debug)]
