@@ -118,7 +118,9 @@ struct Outcome {
     up: M8,
     scalar: M8,
     transmit: M8,
+    /// Lanes that lost (won) Russian roulette this step.
     dies: M8,
+    revived: M8,
     /// Lanes whose segment deposits absorbed weight (live, absorbing layer).
     deposit: M8,
     /// Lanes needing a look one by one: scalar steps, crossings, roulette, the segment limit.
@@ -364,11 +366,12 @@ impl<'m> Lanes<'m> {
                 (false, l) => self.set_layer(j, l + 1),
             }
         }
-        if o.roulette.0[j] != 0.0 {
+        if o.dies.get(j) || o.revived.get(j) {
             self.sums[j].add_roulette(o.roulette.0[j]);
             if o.dies.get(j) {
                 return false;
             }
+            self.w.0[j] /= self.roulette.chance; // the survivor's weight, w/m [WJ92 ch. 3]
         }
         if self.segments.0[j] > MAX_SEGMENTS as f64 {
             tally.lose(self.w.0[j]);
@@ -585,7 +588,7 @@ fn k_commit(l: &mut Lanes, g: &Geometry, a: &Absorption, t: &Turn, xi_roulette: 
     let escapes = t.transmit & ((g.up & l.top_exit) | (!g.up & l.bot_exit));
     let low = w.lt(c(weight_threshold)) & !escapes;
     let survives = c(0.0).lt(w) & xi_roulette.lt(c(chance));
-    let w_next = F8::select(low & survives, w / c(chance), w);
+    // A survivor's weight is divided by the chance in finish_rare (rare: no vector division).
     let roulette = F8::select(low, F8::select(survives, w * c(1.0 / chance - 1.0), -w), c(0.0));
     let [x, y, z] = l.pos;
     let [ux, uy, uz] = l.u;
@@ -595,7 +598,7 @@ fn k_commit(l: &mut Lanes, g: &Geometry, a: &Absorption, t: &Turn, xi_roulette: 
         l.pos[k] = F8::select(g.scalar, l.pos[k], moved[k]);
         l.u[k] = F8::select(g.scalar, l.u[k], t.u[k]);
     }
-    l.w = F8::select(g.scalar, l.w, w_next);
+    l.w = F8::select(g.scalar, l.w, w);
     let carried = (g.fp - g.d * l.mu_s).max(c(0.0));
     l.free_path = F8::select(g.scalar, g.fp, F8::select(g.hit, carried, c(0.0)));
     let live = l.active & !g.scalar;
@@ -604,7 +607,7 @@ fn k_commit(l: &mut Lanes, g: &Geometry, a: &Absorption, t: &Turn, xi_roulette: 
     let over = c(MAX_SEGMENTS as f64).lt(l.segments);
     let rare = (live & (t.transmit | low | over)) | (l.active & g.scalar);
     let deposit = live & c(0.0).lt(l.mu_a);
-    Outcome { d: g.d, cos_t: t.cos_t, dw: a.dw, site: a.site, roulette, up: g.up, scalar: g.scalar, transmit: t.transmit, dies: low & !survives, deposit, rare }
+    Outcome { d: g.d, cos_t: t.cos_t, dw: a.dw, site: a.site, roulette, up: g.up, scalar: g.scalar, transmit: t.transmit, dies: low & !survives, revived: low & survives, deposit, rare }
 }
 
 /// The vector part of one step (see the module docs): draw, geometry, absorption, spin, the
