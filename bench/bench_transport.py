@@ -6,8 +6,8 @@ LE 1.34, 0.8, 6.0, 0.08; PD 1.395, 0.25, 3.5, 0.18; RD 1.39, 0.15, 3.0, 1.82; HD
 Grid: 0.01 mm x 200 rings, 0.01 mm x 800 depth bins. Planar, and with the corrugated
 dermo-epidermal junction (A = 0.04 mm, period 0.15 mm, Eq. 1 of [IG15]).
 
-Prints photons/s (wall clock, best of ``--repeats``) for 1 and 2 threads, the ratio 2/1, and the ratio
-to MCML 1.2.2 on one core: 2.0e5 photons/s as quoted in the issue and 1.65e5 photons/s as measured on
+Prints photons/s (wall clock, best of ``--repeats``) for 1 and 2 threads, the ratio 2/1, the cost of
+the corrugated junction over the planar stack, and the ratio to MCML 1.2.2 on one core: 2.0e5 photons/s as quoted in the issue and 1.65e5 photons/s as measured on
 this machine (both printed). Required: >= 1.0e6 photons/s on one thread and >= 1.9e6 on two.
 The machine may be shared with other work: quote the numbers with that caveat.
 
@@ -62,13 +62,17 @@ def main() -> None:
     parser.add_argument("--repeats", type=int, default=3)
     args = parser.parse_args()
     print(f"{args.photons} photons per run, best of {args.repeats}; MCML baselines: {MCML_PHOTONS_PER_S}")
+    all_rates = {}
     for name, stack in STACKS.items():
-        rates = {t: photons_per_s(stack, args.photons, t, args.repeats) for t in (1, 2)}
+        rates = all_rates[name] = {t: photons_per_s(stack, args.photons, t, args.repeats) for t in (1, 2)}
         for t, rate in rates.items():
             vs = ", ".join(f"{rate / base:.2f}x MCML ({label})" for label, base in MCML_PHOTONS_PER_S.items())
             verdict = "meets" if rate >= REQUIRED[t] else "BELOW"
             print(f"{name:15s} {t} thread(s): {rate:.3e} photons/s  {vs}  [{verdict} required {REQUIRED[t]:.1e}]")
         print(f"{name:15s} 2/1 thread ratio: {rates[2] / rates[1]:.2f}")
+    planar, corrugated = all_rates["planar"], all_rates["corrugated DEJ"]
+    cost = ", ".join(f"{planar[t] / corrugated[t]:.2f}x on {t} thread(s)" for t in (1, 2))
+    print(f"cost of the corrugated junction (time per photon over planar): {cost}")
 
 
 if __name__ == "__main__":
