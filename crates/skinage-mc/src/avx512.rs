@@ -44,7 +44,7 @@ impl Z8 {
     #[inline(always)]
     pub fn store(self) -> F8 {
         let mut r = F8([0.0; W]);
-        // SAFETY: a Z8 exists only where AVX-512F is available (see `load`).
+        // SAFETY: these types are used only where AVX-512F/DQ is available (module docs).
         unsafe { _mm512_storeu_pd(r.0.as_mut_ptr(), self.0) };
         r
     }
@@ -70,7 +70,7 @@ macro_rules! binary {
             type Output = Z8;
             #[inline(always)]
             fn $f(self, o: Z8) -> Z8 {
-                // SAFETY: a Z8 exists only where AVX-512F is available (see `Z8::load`).
+                // SAFETY: these types are used only where AVX-512F/DQ is available (module docs).
                 Z8(unsafe { $intr(self.0, o.0) })
             }
         }

@@ -224,8 +224,9 @@ impl<R: Real> Sheet<R> {
 /// Smallest positive τ with h + h'τ − Mτ²/2 = 0 (h ≥ 0, M ≥ 0): the advance that is certain not to
 /// pass a root of the clearance. Written in its two cancellation-free forms, (h' + D)/M moving
 /// away (h' > 0) and 2h/(D − h') moving toward the surface, D = √(h'² + 2Mh), as one division;
-/// infinite when the bound never reaches zero (M = 0, h' > 0). (A vertical ray has M = 0 and
-/// h' = ∓uz ≠ 0, so 0/0 cannot occur.)
+/// infinite when the bound never reaches zero (M = 0, h' > 0). On the surface with zero slope
+/// (h = h' = 0) it is 0/0, a NaN that the caller's `max(MIN_ADVANCE_MM)` turns into the minimum
+/// advance, as the two-form version's 0 did.
 #[inline(always)]
 fn safe_advance<R: Real>(h: R, dh: R, m: R) -> R {
     let disc = (dh * dh + R::splat(2.0) * m * h).sqrt();

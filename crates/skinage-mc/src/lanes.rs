@@ -442,7 +442,7 @@ unsafe fn k_geometry<K: SearchKernel>(l: &Lanes, xi_path: &F8) -> Geometry {
     let mut to_top = F8::select(up & !l.top_sinusoid, to_plane, inf);
     let mut to_bot = F8::select(down & !l.bot_sinusoid, to_plane, inf);
     let mut unresolved = up & !up;
-    let mut trig = [c(0.0); 4];
+    let (mut trig_top, mut trig_bot) = ([c(0.0); 4], [c(0.0); 4]);
     let sinusoids = l.active & (l.top_sinusoid | l.bot_sinusoid);
     if F8::any(sinusoids) {
         // Below the top surface (σ = −1), above the bottom one (σ = +1).
@@ -453,8 +453,7 @@ unsafe fn k_geometry<K: SearchKernel>(l: &Lanes, xi_path: &F8) -> Geometry {
             let bot = K::first_crossing(&l.bot_sheet, l.pos, l.u, c(1.0), to_scatter.min(to_top), l.active & l.bot_sinusoid, l.search_iterations);
             to_bot = F8::select(bot.hit, bot.t, to_bot);
             unresolved = top.unresolved | bot.unresolved;
-            let first_top = top.hit & !bot.hit;
-            trig = [0, 1, 2, 3].map(|k| F8::select(first_top, top.trig[k], bot.trig[k]));
+            (trig_top, trig_bot) = (top.trig, bot.trig);
         } else {
             // At most one sinusoid per lane: one search of each lane's own, up to the plane on the
             // other side (or the scattering site), so lanes above and below it search together.
@@ -465,13 +464,14 @@ unsafe fn k_geometry<K: SearchKernel>(l: &Lanes, xi_path: &F8) -> Geometry {
             to_top = F8::select(found.hit & on_top, found.t, to_top);
             to_bot = F8::select(found.hit & !on_top, found.t, to_bot);
             unresolved = found.unresolved;
-            trig = found.trig;
+            (trig_top, trig_bot) = (found.trig, found.trig);
         }
     }
     let hit_top = to_top.lt(to_scatter) & to_top.le(to_bot);
     let hit_bot = to_bot.lt(to_scatter) & to_bot.lt(to_top);
     let d = F8::select(hit_top, to_top, F8::select(hit_bot, to_bot, to_scatter));
     let sinusoid = (hit_top & l.top_sinusoid) | (hit_bot & l.bot_sinusoid);
+    let trig = [0, 1, 2, 3].map(|k| F8::select(hit_top, trig_top[k], trig_bot[k]));
     let scalar = unresolved | d.eq(inf);
     Geometry { fp, d, plane: F8::select(hit_top, l.z_top, l.z_bot), hit: hit_top | hit_bot, up: hit_top, sinusoid, scalar, trig }
 }
@@ -631,7 +631,8 @@ macro_rules! tracer_for {
             $(#[target_feature(enable = $features)])?
             #[inline(never)]
             pub(super) unsafe fn trace(m: &Medium, roulette: Roulette, seed: u64, batch: u64, photons: u64, search_iterations: usize, tally: &mut Tally) {
-                trace_lanes::<$search>(m, roulette, seed, batch, photons, search_iterations, tally)
+                // SAFETY: the caller guarantees this tracer's features, which include $search's.
+                unsafe { trace_lanes::<$search>(m, roulette, seed, batch, photons, search_iterations, tally) }
             }
         }
     };
@@ -703,7 +704,10 @@ fn trace_batch_searching(m: &Medium, roulette: Roulette, seed: u64, batch: u64, 
 /// The batch loop: full lanes while photons are left (a finished lane takes the next photon),
 /// each step vector first, then the per-lane work.
 #[inline(always)]
-fn trace_lanes<K: SearchKernel>(m: &Medium, roulette: Roulette, seed: u64, batch: u64, photons: u64, search_iterations: usize, tally: &mut Tally) {
+///
+/// # Safety
+/// The processor must have the instruction set that `K` uses.
+unsafe fn trace_lanes<K: SearchKernel>(m: &Medium, roulette: Roulette, seed: u64, batch: u64, photons: u64, search_iterations: usize, tally: &mut Tally) {
     let mut lanes = Lanes::new(m, roulette, seed, batch, search_iterations, tally);
     let mut launched = 0;
     for j in 0..W {
@@ -713,7 +717,7 @@ fn trace_lanes<K: SearchKernel>(m: &Medium, roulette: Roulette, seed: u64, batch
         }
     }
     while lanes.active.bits() != 0 {
-        // SAFETY: the tracer that instantiates K runs only where K's instruction set is available.
+        // SAFETY: the caller guarantees K's instruction set.
         let o = unsafe { k_step::<K>(&mut lanes) };
         lanes.finish_lanes(&o, photons, &mut launched, tally);
     }
@@ -725,19 +729,25 @@ mod tests {
     use crate::config::Grid;
     use crate::stack::{Interface, Layer, Stack};
 
-    /// Rd, Tt, A with their standard errors over `batches` batches of the issue-3 five-layer skin
-    /// stack with its corrugated junction (A 0.04 mm, period 0.15 mm).
-    fn skin_with_junction(search_iterations: usize, seed: u64, batches: u64) -> [(f64, f64); 3] {
+    const ROULETTE: Roulette = Roulette { weight_threshold: 1e-4, chance: 0.1 };
+    const GRID: Grid = Grid { dz_mm: 0.01, nz: 100, dr_mm: 0.01, nr: 100, na: 5 };
+
+    /// The issue-3 five-layer skin stack with its corrugated junction (A 0.04 mm, period 0.15 mm).
+    fn skin_with_junction() -> Medium {
         let l = |eta, mu_a_per_mm, mu_s_per_mm, thickness_mm| Layer { eta, mu_a_per_mm, mu_s_per_mm, g: 0.0, thickness_mm };
         let layers = vec![l(1.53, 0.2, 6.0, 0.02), l(1.34, 0.8, 6.0, 0.08), l(1.395, 0.25, 3.5, 0.18), l(1.39, 0.15, 3.0, 1.82), l(1.44, 0.03, 1.5, 5.9)];
         let dej = Interface::Sinusoidal { amplitude_mm: 0.04, period_x_mm: 0.15, period_y_mm: 0.15, phase_x: 0.3, phase_y: 1.1 };
         let stack = Stack::new(layers, 1.0, 1.0, vec![Interface::Planar, dej, Interface::Planar, Interface::Planar]).unwrap();
-        let m = Medium::new(&stack).unwrap();
-        let grid = Grid { dz_mm: 0.01, nz: 10, dr_mm: 0.01, nr: 10, na: 1 };
+        Medium::new(&stack).unwrap()
+    }
+
+    /// Rd, Tt, A with their standard errors over `batches` batches of [`skin_with_junction`].
+    fn skin_totals(search_iterations: usize, seed: u64, batches: u64) -> [(f64, f64); 3] {
+        let (m, grid) = (skin_with_junction(), GRID);
         let mut total = Tally::new(grid, m.n_layers(), false, false);
         for k in 0..batches {
             let mut t = Tally::new(grid, m.n_layers(), false, false);
-            trace_batch_searching(&m, Roulette { weight_threshold: 1e-4, chance: 0.1 }, seed, k, 10_000, search_iterations, &mut t);
+            trace_batch_searching(&m, ROULETTE, seed, k, 10_000, search_iterations, &mut t);
             total.fold(t);
         }
         let r = total.to_result(m.r_specular);
@@ -749,11 +759,38 @@ mod tests {
         // The lanes' root search against the scalar tracer's (every step near the junction taken
         // one by one), on the stack where a miscompiled search was seen (docs/transport.md):
         // independent seeds, 2e5 photons each, within 4 combined s.e.
-        let vector = skin_with_junction(LANE_SEARCH_ITERATIONS, 3, 20);
-        let scalar = skin_with_junction(0, 4, 20);
+        let vector = skin_totals(LANE_SEARCH_ITERATIONS, 3, 20);
+        let scalar = skin_totals(0, 4, 20);
         for (name, ((a, sa), (b, sb))) in ["Rd", "Tt", "A"].iter().zip(vector.iter().zip(&scalar)) {
             let se = (sa * sa + sb * sb).sqrt();
             assert!((a - b).abs() <= 4.0 * se, "{name}: vector {a} vs scalar {b} ({:.1} s.e.)", (a - b).abs() / se);
+        }
+    }
+
+    #[test]
+    fn every_instruction_set_gives_the_same_bits() {
+        // The module's determinism contract, on the corrugated stack (planes, the array-form and
+        // the register-form root search, the scalar tracer): one batch through each tracer this
+        // processor can run, every tally compared bit for bit. A build that miscompiles one of
+        // them (docs/transport.md, build note) fails here.
+        let m = skin_with_junction();
+        let run = |trace: unsafe fn(&Medium, Roulette, u64, u64, u64, usize, &mut Tally)| {
+            let mut t = Tally::new(GRID, m.n_layers(), true, false);
+            // SAFETY: each tracer is called below only where the processor has its features.
+            unsafe { trace(&m, ROULETTE, 5, 0, 20_000, LANE_SEARCH_ITERATIONS, &mut t) };
+            t.to_result(m.r_specular)
+        };
+        let reference = run(portable::trace);
+        assert!(reference.r_diffuse > 0.25 && reference.photons == 20_000);
+        #[cfg(target_arch = "x86_64")]
+        {
+            use std::arch::is_x86_feature_detected as has;
+            if has!("avx2") {
+                assert_eq!(run(avx2::trace), reference, "AVX2 tracer");
+            }
+            if has!("avx512f") && has!("avx512dq") && has!("avx512vl") {
+                assert_eq!(run(avx512::trace), reference, "AVX-512 tracer");
+            }
         }
     }
 }

@@ -14,10 +14,12 @@
 //! along the path (photon.rs docs), so exit records allow exact re-weighting for other μa.
 
 // With AVX-512 enabled for the whole crate (e.g. RUSTFLAGS="-C target-cpu=native" on an AVX-512
-// processor), rustc 1.95 at opt-level 3 was seen to miscompile the lanes' interface search: Rd of
-// the issue-3 corrugated skin stack came out 0.22-0.25 instead of 0.303 (lanes.rs test
-// `vector_interface_search_agrees_with_the_scalar_tracer` fails that way; docs/transport.md). The
-// engine picks AVX-512 at run time anyway, so such builds are refused rather than trusted.
+// processor), rustc 1.95 in the release profile (opt-level 3, fat LTO, one codegen unit) was seen
+// to miscompile the array-form interface search (the AVX2 and portable tracers, and before
+// avx512.rs also the AVX-512 one): Rd of the issue-3 corrugated skin stack came out 0.22-0.25
+// instead of 0.303, and building the tests that way crashed rustc (docs/transport.md). The engine
+// picks AVX-512 at run time anyway, so such builds are refused rather than trusted; the lanes.rs
+// test `every_instruction_set_gives_the_same_bits` is the check.
 #[cfg(all(target_arch = "x86_64", target_feature = "avx512f"))]
 compile_error!(
     "skinage-mc must not be built with AVX-512 enabled crate-wide (such as -C target-cpu=native on an AVX-512 \
