@@ -226,7 +226,7 @@ impl<R: Real> Sheet<R> {
 /// away (h' > 0) and 2h/(D − h') moving toward the surface, D = √(h'² + 2Mh), as one division;
 /// infinite when the bound never reaches zero (M = 0, h' > 0). On the surface with zero slope
 /// (h = h' = 0) it is 0/0, a NaN that the caller's `max(MIN_ADVANCE_MM)` turns into the minimum
-/// advance, as the two-form version's 0 did.
+/// advance.
 #[inline(always)]
 fn safe_advance<R: Real>(h: R, dh: R, m: R) -> R {
     let disc = (dh * dh + R::splat(2.0) * m * h).sqrt();
