@@ -156,9 +156,11 @@ struct Lanes<'m> {
     /// Rounds of the vector interface search before a lane goes scalar.
     search_iterations: usize,
     layer: [usize; W],
-    /// Segments travelled (whole numbers, exact in f64) and weight absorbed by each packet.
+    /// Segments travelled (whole numbers, exact in f64) and weight absorbed by each packet, in
+    /// all and in its current layer (handed to the tally when it leaves the layer).
     segments: F8,
     absorbed: F8,
+    absorbed_in_layer: F8,
     active: M8,
     records_paths: bool,
     rng: [U8; 4],
@@ -205,6 +207,7 @@ impl<'m> Lanes<'m> {
             layer: [0; W],
             segments: z,
             absorbed: z,
+            absorbed_in_layer: z,
             active: no,
             records_paths: !tally.new_photon(m.n_layers()).path_is_empty(),
             rng,
@@ -227,6 +230,7 @@ impl<'m> Lanes<'m> {
     /// `more`, else falls idle.
     #[inline(always)]
     fn close(&mut self, j: usize, more: bool, tally: &mut Tally) {
+        self.leave_layer(j, tally);
         self.sums[j].add_absorbed(self.absorbed.0[j]);
         self.absorbed.0[j] = 0.0;
         tally.close_photon(&self.sums[j]);
@@ -234,6 +238,13 @@ impl<'m> Lanes<'m> {
         if more {
             self.launch(j);
         }
+    }
+
+    /// Lane j's absorption in its layer goes to the tally.
+    #[inline(always)]
+    fn leave_layer(&mut self, j: usize, tally: &mut Tally) {
+        tally.absorb_in_layer(self.layer[j], self.absorbed_in_layer.0[j]);
+        self.absorbed_in_layer.0[j] = 0.0;
     }
 
     /// Lane j enters `layer`.
@@ -301,6 +312,7 @@ impl<'m> Lanes<'m> {
     fn step_scalar(&mut self, j: usize, tally: &mut Tally) -> bool {
         let mut p = self.load(j);
         let mut rng = PhotonRng(self.rng.map(|s| s.0[j]));
+        self.leave_layer(j, tally);
         let alive = step(self.m, self.roulette, &mut p, &mut rng, tally);
         for k in 0..4 {
             self.rng[k].0[j] = rng.0[k];
@@ -309,16 +321,11 @@ impl<'m> Lanes<'m> {
         alive
     }
 
-    /// The absorbed weight of every lane that deposited some, into the tally bins.
+    /// The absorbed weight of every lane that deposited some, into the depth bins (the sums per
+    /// layer are handed over by [`Lanes::leave_layer`]).
     #[inline(always)]
     fn deposit(&self, o: &Outcome, tally: &mut Tally) {
-        let mut lanes = o.deposit.bits();
-        while lanes != 0 {
-            let j = lanes.trailing_zeros() as usize;
-            lanes &= lanes - 1;
-            let (sx, sy) = (o.site[0].0[j], o.site[1].0[j]);
-            tally.deposit(self.layer[j], o.dw.0[j], o.site[2].0[j], || (sx * sx + sy * sy).sqrt());
-        }
+        tally.deposit_lanes(o.deposit.bits(), &o.dw.0, [&o.site[0].0, &o.site[1].0, &o.site[2].0]);
     }
 
     /// The per-lane part of a step: deposits, paths, then the lanes with rare events one by one;
@@ -362,8 +369,14 @@ impl<'m> Lanes<'m> {
                     tally.transmit(&mut self.sums[j], x, y, cos_t, w);
                     return false;
                 }
-                (true, l) => self.set_layer(j, l - 1),
-                (false, l) => self.set_layer(j, l + 1),
+                (true, l) => {
+                    self.leave_layer(j, tally);
+                    self.set_layer(j, l - 1)
+                }
+                (false, l) => {
+                    self.leave_layer(j, tally);
+                    self.set_layer(j, l + 1)
+                }
             }
         }
         if o.dies.get(j) || o.revived.get(j) {
@@ -602,7 +615,9 @@ fn k_commit(l: &mut Lanes, g: &Geometry, a: &Absorption, t: &Turn, xi_roulette: 
     let carried = (g.fp - g.d * l.mu_s).max(c(0.0));
     l.free_path = F8::select(g.scalar, g.fp, F8::select(g.hit, carried, c(0.0)));
     let live = l.active & !g.scalar;
-    l.absorbed = l.absorbed + F8::select(live, a.dw, c(0.0));
+    let absorbed = F8::select(live, a.dw, c(0.0));
+    l.absorbed = l.absorbed + absorbed;
+    l.absorbed_in_layer = l.absorbed_in_layer + absorbed;
     l.segments = l.segments + F8::select(live, c(1.0), c(0.0));
     let over = c(MAX_SEGMENTS as f64).lt(l.segments);
     let rare = (live & (t.transmit | low | over)) | (l.active & g.scalar);

@@ -9,6 +9,7 @@ use std::f64::consts::PI;
 
 use crate::config::Grid;
 use crate::result::{Exits, RunResult};
+use crate::simd::W;
 
 /// ⌊v⌋ for v ≥ 0, capped at `cap` (NaN gives 0).
 #[inline(always)]
@@ -175,14 +176,43 @@ impl Tally {
         self.deposit(layer, dw, z_mm, r_mm);
     }
 
-    /// The binned part of [`Tally::absorb`], for callers that keep the packet's sum themselves.
+    /// The binned part of [`Tally::absorb`].
     #[inline]
-    pub fn deposit(&mut self, layer: usize, dw: f64, z_mm: f64, r_mm: impl FnOnce() -> f64) {
+    fn deposit(&mut self, layer: usize, dw: f64, z_mm: f64, r_mm: impl FnOnce() -> f64) {
+        self.absorb_in_layer(layer, dw);
+        let iz = bin(z_mm * self.inv_dz, self.grid.nz); // ⌊z/dz⌋ [WJZ95, Drop()], nz for the overflow
+        self.deposit_in_bin(iz, dw, r_mm);
+    }
+
+    /// Absorbed weight `dw` in `layer`, without a site (the photon lanes sum a packet's deposits
+    /// per layer and hand them over when it leaves the layer).
+    #[inline]
+    pub fn absorb_in_layer(&mut self, layer: usize, dw: f64) {
         self.a_layer[layer] += dw;
-        let nz = self.grid.nz;
-        let iz = bin(z_mm * self.inv_dz, nz); // ⌊z/dz⌋ [WJZ95, Drop()], nz for the overflow
+    }
+
+    /// The depth-binned part of the deposits of the photon lanes in `lanes` (bit j for lane j):
+    /// weight dw[j] at site[j] (x, y, z in mm), as [`Tally::deposit`] without the layer sum. The
+    /// depth bins of all lanes are computed together (one vector operation each).
+    #[inline(always)]
+    pub fn deposit_lanes(&mut self, lanes: u32, dw: &[f64; W], site: [&[f64; W]; 3]) {
+        let (nz, inv_dz) = (self.grid.nz, self.inv_dz);
+        let iz = site[2].map(|z| bin(z * inv_dz, nz));
+        let mut rest = lanes;
+        while rest != 0 {
+            let j = rest.trailing_zeros() as usize;
+            rest &= rest - 1;
+            let (x, y) = (site[0][j], site[1][j]);
+            self.deposit_in_bin(iz[j], dw[j], || (x * x + y * y).sqrt());
+        }
+    }
+
+    /// Weight `dw` into depth bin `iz` (nz for the overflow) and, when recorded, into A(r, z).
+    #[inline(always)]
+    fn deposit_in_bin(&mut self, iz: usize, dw: f64, r_mm: impl FnOnce() -> f64) {
         self.a_z[iz] += dw;
         if self.record_2d {
+            let nz = self.grid.nz;
             let ir = ((r_mm() * self.inv_dr) as usize).min(self.grid.nr - 1);
             self.a_rz[ir * nz + iz.min(nz - 1)] += dw;
         }
