@@ -1,221 +1,298 @@
-//! Eight f64 lanes as one AVX-512 register ([`Z8`]), for the loops where the compiler does not
-//! turn the array form [`F8`] into whole-register code: the interface root search (interface.rs),
-//! which it otherwise splits into 128- and 256-bit pieces with shuffles between them.
+//! Lanes as AVX-512 registers, for the code the compiler does not turn into whole-register code
+//! from the array forms: [`Z8`] (eight f64 lanes, as [`F8`]) for the interface root search
+//! (interface.rs), which it otherwise splits into 128- and 256-bit pieces with shuffles between
+//! them, and [`Z16`] (sixteen f32 lanes, as [`S16`]) for the single-precision elementary functions
+//! and Fresnel formulas of a step, likewise split otherwise.
 //!
-//! Every operation is the IEEE-exact instruction of the corresponding `F8` operation (+, −, ×, ÷,
-//! √, ordered comparisons, blends, integer bit moves; no fused multiply-add), so the shared
+//! Every operation is the IEEE-exact instruction of the corresponding array operation (+, −, ×,
+//! ÷, √, ordered comparisons, blends, integer bit moves; no fused multiply-add), so the shared
 //! formulas give the same bits with either type.
 //!
 //! Safety: every method executes AVX-512F/DQ instructions, so these types may only be used where
 //! the processor has them. The module is private to the crate and its only user is lanes.rs's
-//! `RegisterSearch`, an `unsafe` kernel that only the AVX-512 tracer calls, after run-time
-//! detection; [`Z8::load`], the way in from the array form, is `unsafe` to mark that contract.
+//! register kernels, `unsafe` and called only by the AVX-512 tracer, after run-time detection;
+//! `load`, the way in from the array forms, is `unsafe` to mark that contract.
 
 use std::arch::x86_64::*;
 use std::ops::{Add, BitAnd, BitOr, Div, Mul, Neg, Not, Shl, Shr, Sub};
 
-use crate::simd::{Format, Real, DOUBLE, F8, M8, W};
+use crate::simd::{Format, Real, DOUBLE, F8, L, M8, N16, S16, SINGLE, W};
 
-const _: () = assert!(W == 8, "a Z8 holds eight f64 lanes");
+const _: () = assert!(W == 8 && L == 16, "a Z8 holds eight f64 lanes, a Z16 sixteen f32 lanes");
 
-/// Eight f64 lanes in one AVX-512 register.
-#[derive(Clone, Copy, Debug)]
-pub struct Z8(__m512d);
+/// One register type: lanes `$z` of `$elem` (array form `$arr`, flags `$flags`), their bits
+/// `$bits`, flags `$mask` in a mask register of type `$m`; `$sfx`/`$isfx` name the float and
+/// integer intrinsics (pd/epi64 or ps/epi32).
+macro_rules! register {
+    ($z:ident, $bits:ident, $mask:ident, $m:ty, $vec:ty, $ivec:ty, $elem:ty, $ielem:ty, $arr:ident, $flags:ident, $format:expr,
+     load = $load:ident, store = $store:ident, set1 = $set1:ident, iset1 = $iset1:ident,
+     add = $add:ident, sub = $sub:ident, mul = $mul:ident, div = $div:ident, xor = $xor:ident, sqrt = $sqrt:ident,
+     cmp = $cmp:ident, blend = $blend:ident, cast_i = $cast_i:ident, cast_f = $cast_f:ident,
+     isub = $isub:ident, icmpeq = $icmpeq:ident, sllv = $sllv:ident, srlv = $srlv:ident, movepi = $movepi:ident, movm = $movm:ident) => {
+        #[doc = concat!("Lanes of ", stringify!($elem), " in one AVX-512 register (the array form is [`", stringify!($arr), "`]).")]
+        #[derive(Clone, Copy, Debug)]
+        pub struct $z($vec);
 
-/// The bits of a [`Z8`].
-#[derive(Clone, Copy, Debug)]
-pub struct ZBits(__m512i);
+        #[doc = concat!("The bits of a [`", stringify!($z), "`].")]
+        #[derive(Clone, Copy, Debug)]
+        pub struct $bits($ivec);
 
-/// Eight lane flags in a mask register (lane i is bit i).
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub struct ZMask(u8);
+        #[doc = concat!("Lane flags of a [`", stringify!($z), "`] in a mask register (lane i is bit i).")]
+        #[derive(Clone, Copy, Debug, PartialEq, Eq)]
+        pub struct $mask($m);
 
-impl Z8 {
-    /// The lanes of `x`.
-    ///
-    /// # Safety
-    /// The processor must have AVX-512F and AVX-512DQ.
-    #[inline(always)]
-    pub unsafe fn load(x: &F8) -> Z8 {
-        Z8(_mm512_loadu_pd(x.0.as_ptr()))
-    }
-
-    /// Back to the array form.
-    #[inline(always)]
-    pub fn store(self) -> F8 {
-        let mut r = F8([0.0; W]);
-        // SAFETY: these types are used only where AVX-512F/DQ is available (module docs).
-        unsafe { _mm512_storeu_pd(r.0.as_mut_ptr(), self.0) };
-        r
-    }
-}
-
-impl ZMask {
-    /// The flags of `m`.
-    #[inline(always)]
-    pub fn from_m8(m: M8) -> ZMask {
-        ZMask(m.bits() as u8)
-    }
-
-    /// Back to the array form (all-ones or zero lanes).
-    #[inline(always)]
-    pub fn to_m8(self) -> M8 {
-        M8(std::array::from_fn(|i| if self.0 >> i & 1 == 1 { u64::MAX } else { 0 }))
-    }
-}
-
-macro_rules! binary {
-    ($tr:ident, $f:ident, $intr:ident) => {
-        impl $tr for Z8 {
-            type Output = Z8;
+        impl $z {
+            /// The lanes of `x`.
+            ///
+            /// # Safety
+            /// The processor must have AVX-512F and AVX-512DQ.
             #[inline(always)]
-            fn $f(self, o: Z8) -> Z8 {
+            pub unsafe fn load(x: &$arr) -> $z {
+                $z($load(x.0.as_ptr()))
+            }
+
+            /// Back to the array form.
+            #[inline(always)]
+            pub fn store(self) -> $arr {
+                let mut r = $arr([0.0; std::mem::size_of::<$vec>() / std::mem::size_of::<$elem>()]);
                 // SAFETY: these types are used only where AVX-512F/DQ is available (module docs).
-                Z8(unsafe { $intr(self.0, o.0) })
+                unsafe { $store(r.0.as_mut_ptr(), self.0) };
+                r
+            }
+        }
+
+        impl $mask {
+            /// The flags of `m` (the sign bit of each lane, all ones or zero).
+            #[inline(always)]
+            pub fn from_flags(m: $flags) -> $mask {
+                // SAFETY: as below.
+                $mask(unsafe { $movepi(_mm512_loadu_si512(m.0.as_ptr().cast())) })
+            }
+
+            /// Back to the array form (all-ones or zero lanes).
+            #[inline(always)]
+            pub fn to_flags(self) -> $flags {
+                let mut r = $flags([0; std::mem::size_of::<$vec>() / std::mem::size_of::<$elem>()]);
+                // SAFETY: these types are used only where AVX-512F/DQ is available (module docs).
+                unsafe { _mm512_storeu_si512(r.0.as_mut_ptr().cast(), $movm(self.0)) };
+                r
+            }
+        }
+
+        impl Add for $z {
+            type Output = $z;
+            #[inline(always)]
+            fn add(self, o: $z) -> $z {
+                // SAFETY: these types are used only where AVX-512F/DQ is available (module docs).
+                $z(unsafe { $add(self.0, o.0) })
+            }
+        }
+
+        impl Sub for $z {
+            type Output = $z;
+            #[inline(always)]
+            fn sub(self, o: $z) -> $z {
+                // SAFETY: as above.
+                $z(unsafe { $sub(self.0, o.0) })
+            }
+        }
+
+        impl Mul for $z {
+            type Output = $z;
+            #[inline(always)]
+            fn mul(self, o: $z) -> $z {
+                // SAFETY: as above.
+                $z(unsafe { $mul(self.0, o.0) })
+            }
+        }
+
+        impl Div for $z {
+            type Output = $z;
+            #[inline(always)]
+            fn div(self, o: $z) -> $z {
+                // SAFETY: as above.
+                $z(unsafe { $div(self.0, o.0) })
+            }
+        }
+
+        impl Neg for $z {
+            type Output = $z;
+            #[inline(always)]
+            fn neg(self) -> $z {
+                // SAFETY: as above (AVX-512DQ for the xor).
+                $z(unsafe { $xor(self.0, $set1(-0.0)) })
+            }
+        }
+
+        impl BitAnd for $bits {
+            type Output = $bits;
+            #[inline(always)]
+            fn bitand(self, o: $bits) -> $bits {
+                // SAFETY: as above.
+                $bits(unsafe { _mm512_and_si512(self.0, o.0) })
+            }
+        }
+
+        impl BitOr for $bits {
+            type Output = $bits;
+            #[inline(always)]
+            fn bitor(self, o: $bits) -> $bits {
+                // SAFETY: as above.
+                $bits(unsafe { _mm512_or_si512(self.0, o.0) })
+            }
+        }
+
+        impl Shl<u32> for $bits {
+            type Output = $bits;
+            #[inline(always)]
+            fn shl(self, k: u32) -> $bits {
+                // SAFETY: as above.
+                $bits(unsafe { $sllv(self.0, $iset1(k as _)) })
+            }
+        }
+
+        impl Shr<u32> for $bits {
+            type Output = $bits;
+            #[inline(always)]
+            fn shr(self, k: u32) -> $bits {
+                // SAFETY: as above.
+                $bits(unsafe { $srlv(self.0, $iset1(k as _)) })
+            }
+        }
+
+        impl BitAnd for $mask {
+            type Output = $mask;
+            #[inline(always)]
+            fn bitand(self, o: $mask) -> $mask {
+                $mask(self.0 & o.0)
+            }
+        }
+
+        impl BitOr for $mask {
+            type Output = $mask;
+            #[inline(always)]
+            fn bitor(self, o: $mask) -> $mask {
+                $mask(self.0 | o.0)
+            }
+        }
+
+        impl Not for $mask {
+            type Output = $mask;
+            #[inline(always)]
+            fn not(self) -> $mask {
+                $mask(!self.0)
+            }
+        }
+
+        impl Real for $z {
+            const FORMAT: Format = $format;
+            type Mask = $mask;
+            type Bits = $bits;
+            #[inline(always)]
+            fn splat(x: f64) -> $z {
+                // SAFETY: as above.
+                $z(unsafe { $set1(x as $elem) })
+            }
+            #[inline(always)]
+            fn bits_splat(x: u64) -> $bits {
+                // SAFETY: as above.
+                $bits(unsafe { $iset1(x as $ielem as _) })
+            }
+            #[inline(always)]
+            fn to_bits(self) -> $bits {
+                // SAFETY: as above.
+                $bits(unsafe { $cast_i(self.0) })
+            }
+            #[inline(always)]
+            fn from_bits(b: $bits) -> $z {
+                // SAFETY: as above.
+                $z(unsafe { $cast_f(b.0) })
+            }
+            #[inline(always)]
+            fn bits_sub(a: $bits, b: $bits) -> $bits {
+                // SAFETY: as above.
+                $bits(unsafe { $isub(a.0, b.0) })
+            }
+            #[inline(always)]
+            fn bits_eq(a: $bits, b: $bits) -> $mask {
+                // SAFETY: as above.
+                $mask(unsafe { $icmpeq(a.0, b.0) })
+            }
+            #[inline(always)]
+            fn lt(self, o: $z) -> $mask {
+                // Ordered, quiet: false where either is NaN, as the float `<`. SAFETY: as above.
+                $mask(unsafe { $cmp::<_CMP_LT_OQ>(self.0, o.0) })
+            }
+            #[inline(always)]
+            fn le(self, o: $z) -> $mask {
+                // SAFETY: as above.
+                $mask(unsafe { $cmp::<_CMP_LE_OQ>(self.0, o.0) })
+            }
+            #[inline(always)]
+            fn eq(self, o: $z) -> $mask {
+                // SAFETY: as above.
+                $mask(unsafe { $cmp::<_CMP_EQ_OQ>(self.0, o.0) })
+            }
+            #[inline(always)]
+            fn select(m: $mask, a: $z, b: $z) -> $z {
+                // The blend takes its second operand where the flag is set. SAFETY: as above.
+                $z(unsafe { $blend(m.0, b.0, a.0) })
+            }
+            #[inline(always)]
+            fn sqrt(self) -> $z {
+                // SAFETY: as above.
+                $z(unsafe { $sqrt(self.0) })
+            }
+            #[inline(always)]
+            fn all(m: $mask) -> bool {
+                m.0 == <$m>::MAX
+            }
+            #[inline(always)]
+            fn any(m: $mask) -> bool {
+                m.0 != 0
             }
         }
     };
 }
 
-binary!(Add, add, _mm512_add_pd);
-binary!(Sub, sub, _mm512_sub_pd);
-binary!(Mul, mul, _mm512_mul_pd);
-binary!(Div, div, _mm512_div_pd);
+register!(Z8, ZBits, ZMask, u8, __m512d, __m512i, f64, u64, F8, M8, DOUBLE,
+    load = _mm512_loadu_pd, store = _mm512_storeu_pd, set1 = _mm512_set1_pd, iset1 = _mm512_set1_epi64,
+    add = _mm512_add_pd, sub = _mm512_sub_pd, mul = _mm512_mul_pd, div = _mm512_div_pd, xor = _mm512_xor_pd, sqrt = _mm512_sqrt_pd,
+    cmp = _mm512_cmp_pd_mask, blend = _mm512_mask_blend_pd, cast_i = _mm512_castpd_si512, cast_f = _mm512_castsi512_pd,
+    isub = _mm512_sub_epi64, icmpeq = _mm512_cmpeq_epi64_mask, sllv = _mm512_sllv_epi64, srlv = _mm512_srlv_epi64, movepi = _mm512_movepi64_mask, movm = _mm512_movm_epi64);
 
-impl Neg for Z8 {
-    type Output = Z8;
+register!(Z16, ZBits16, ZMask16, u16, __m512, __m512i, f32, u32, S16, N16, SINGLE,
+    load = _mm512_loadu_ps, store = _mm512_storeu_ps, set1 = _mm512_set1_ps, iset1 = _mm512_set1_epi32,
+    add = _mm512_add_ps, sub = _mm512_sub_ps, mul = _mm512_mul_ps, div = _mm512_div_ps, xor = _mm512_xor_ps, sqrt = _mm512_sqrt_ps,
+    cmp = _mm512_cmp_ps_mask, blend = _mm512_mask_blend_ps, cast_i = _mm512_castps_si512, cast_f = _mm512_castsi512_ps,
+    isub = _mm512_sub_epi32, icmpeq = _mm512_cmpeq_epi32_mask, sllv = _mm512_sllv_epi32, srlv = _mm512_srlv_epi32, movepi = _mm512_movepi32_mask, movm = _mm512_movm_epi32);
+
+impl Z16 {
+    /// The lanes widened to f64 (exactly): lanes 0–7 and 8–15.
     #[inline(always)]
-    fn neg(self) -> Z8 {
-        // SAFETY: as above (AVX-512DQ for the xor).
-        Z8(unsafe { _mm512_xor_pd(self.0, _mm512_set1_pd(-0.0)) })
+    pub fn widen(self) -> [Z8; 2] {
+        // SAFETY: as above.
+        unsafe { [Z8(_mm512_cvtps_pd(_mm512_castps512_ps256(self.0))), Z8(_mm512_cvtps_pd(_mm512_extractf32x8_ps::<1>(self.0)))] }
+    }
+
+    /// Lanes 0–7 from `lo` and 8–15 from `hi`, rounded to f32.
+    #[inline(always)]
+    pub fn narrow(lo: Z8, hi: Z8) -> Z16 {
+        // SAFETY: as above.
+        unsafe { Z16(_mm512_insertf32x8::<1>(_mm512_castps256_ps512(_mm512_cvtpd_ps(lo.0)), _mm512_cvtpd_ps(hi.0))) }
     }
 }
 
-impl BitAnd for ZBits {
-    type Output = ZBits;
+impl ZMask16 {
+    /// The flags of lanes 0–7 and 8–15.
     #[inline(always)]
-    fn bitand(self, o: ZBits) -> ZBits {
-        // SAFETY: as above.
-        ZBits(unsafe { _mm512_and_si512(self.0, o.0) })
+    pub fn halves(self) -> [ZMask; 2] {
+        [ZMask(self.0 as u8), ZMask((self.0 >> 8) as u8)]
     }
-}
 
-impl BitOr for ZBits {
-    type Output = ZBits;
+    /// Flags from those of lanes 0–7 and 8–15.
     #[inline(always)]
-    fn bitor(self, o: ZBits) -> ZBits {
-        // SAFETY: as above.
-        ZBits(unsafe { _mm512_or_si512(self.0, o.0) })
-    }
-}
-
-impl Shl<u32> for ZBits {
-    type Output = ZBits;
-    #[inline(always)]
-    fn shl(self, k: u32) -> ZBits {
-        // SAFETY: as above.
-        ZBits(unsafe { _mm512_sllv_epi64(self.0, _mm512_set1_epi64(i64::from(k))) })
-    }
-}
-
-impl Shr<u32> for ZBits {
-    type Output = ZBits;
-    #[inline(always)]
-    fn shr(self, k: u32) -> ZBits {
-        // SAFETY: as above.
-        ZBits(unsafe { _mm512_srlv_epi64(self.0, _mm512_set1_epi64(i64::from(k))) })
-    }
-}
-
-impl BitAnd for ZMask {
-    type Output = ZMask;
-    #[inline(always)]
-    fn bitand(self, o: ZMask) -> ZMask {
-        ZMask(self.0 & o.0)
-    }
-}
-
-impl BitOr for ZMask {
-    type Output = ZMask;
-    #[inline(always)]
-    fn bitor(self, o: ZMask) -> ZMask {
-        ZMask(self.0 | o.0)
-    }
-}
-
-impl Not for ZMask {
-    type Output = ZMask;
-    #[inline(always)]
-    fn not(self) -> ZMask {
-        ZMask(!self.0)
-    }
-}
-
-impl Real for Z8 {
-    const FORMAT: Format = DOUBLE;
-    type Mask = ZMask;
-    type Bits = ZBits;
-    #[inline(always)]
-    fn splat(x: f64) -> Z8 {
-        // SAFETY: as above.
-        Z8(unsafe { _mm512_set1_pd(x) })
-    }
-    #[inline(always)]
-    fn bits_splat(x: u64) -> ZBits {
-        // SAFETY: as above.
-        ZBits(unsafe { _mm512_set1_epi64(x as i64) })
-    }
-    #[inline(always)]
-    fn to_bits(self) -> ZBits {
-        // SAFETY: as above.
-        ZBits(unsafe { _mm512_castpd_si512(self.0) })
-    }
-    #[inline(always)]
-    fn from_bits(b: ZBits) -> Z8 {
-        // SAFETY: as above.
-        Z8(unsafe { _mm512_castsi512_pd(b.0) })
-    }
-    #[inline(always)]
-    fn bits_sub(a: ZBits, b: ZBits) -> ZBits {
-        // SAFETY: as above.
-        ZBits(unsafe { _mm512_sub_epi64(a.0, b.0) })
-    }
-    #[inline(always)]
-    fn bits_eq(a: ZBits, b: ZBits) -> ZMask {
-        // SAFETY: as above.
-        ZMask(unsafe { _mm512_cmpeq_epi64_mask(a.0, b.0) })
-    }
-    #[inline(always)]
-    fn lt(self, o: Z8) -> ZMask {
-        // Ordered, quiet: false where either is NaN, as f64's `<`. SAFETY: as above.
-        ZMask(unsafe { _mm512_cmp_pd_mask::<_CMP_LT_OQ>(self.0, o.0) })
-    }
-    #[inline(always)]
-    fn le(self, o: Z8) -> ZMask {
-        // SAFETY: as above.
-        ZMask(unsafe { _mm512_cmp_pd_mask::<_CMP_LE_OQ>(self.0, o.0) })
-    }
-    #[inline(always)]
-    fn eq(self, o: Z8) -> ZMask {
-        // SAFETY: as above.
-        ZMask(unsafe { _mm512_cmp_pd_mask::<_CMP_EQ_OQ>(self.0, o.0) })
-    }
-    #[inline(always)]
-    fn select(m: ZMask, a: Z8, b: Z8) -> Z8 {
-        // The blend takes its second operand where the flag is set. SAFETY: as above.
-        Z8(unsafe { _mm512_mask_blend_pd(m.0, b.0, a.0) })
-    }
-    #[inline(always)]
-    fn sqrt(self) -> Z8 {
-        // SAFETY: as above.
-        Z8(unsafe { _mm512_sqrt_pd(self.0) })
-    }
-    #[inline(always)]
-    fn all(m: ZMask) -> bool {
-        m.0 == u8::MAX
-    }
-    #[inline(always)]
-    fn any(m: ZMask) -> bool {
-        m.0 != 0
+    pub fn join(lo: ZMask, hi: ZMask) -> ZMask16 {
+        ZMask16(u16::from(lo.0) | u16::from(hi.0) << 8)
     }
 }

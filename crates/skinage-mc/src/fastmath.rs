@@ -39,24 +39,30 @@ fn lowest(d: &[f64], n: usize) -> &[f64] {
 fn series<R: Real>(x: R, d: &[f64]) -> R {
     let n = d.len();
     debug_assert!(n <= 16);
+    // Ascending coefficients, then pairs level by level; written out without loops (every index
+    // and test is a constant), so that no compiler unrolling heuristic decides the code.
     let mut t = [R::splat(0.0); 16];
-    for k in 0..16 {
-        if k < n {
-            t[k] = R::splat(1.0 / d[n - 1 - k]); // ascending powers
-        }
+    macro_rules! level {
+        ($len:expr, $xp:expr, $($i:literal)*) => {
+            $(
+                if 2 * $i + 1 < $len {
+                    t[$i] = t[2 * $i] + t[2 * $i + 1] * $xp;
+                } else if 2 * $i < $len {
+                    t[$i] = t[2 * $i];
+                }
+            )*
+        };
     }
-    let (mut len, mut xp) = (n, x);
-    for _level in 0..4 {
-        for i in 0..8 {
-            if 2 * i + 1 < len {
-                t[i] = t[2 * i] + t[2 * i + 1] * xp;
-            } else if 2 * i < len {
-                t[i] = t[2 * i];
-            }
-        }
-        len = len.div_ceil(2);
-        xp = xp * xp;
+    macro_rules! load {
+        ($($k:literal)*) => { $( if $k < n { t[$k] = R::splat(1.0 / d[n - 1 - $k]); } )* };
     }
+    load!(0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15);
+    let x2 = x * x;
+    let x4 = x2 * x2;
+    level!(n, x, 0 1 2 3 4 5 6 7);
+    level!(n.div_ceil(2), x2, 0 1 2 3);
+    level!(n.div_ceil(4), x4, 0 1);
+    level!(n.div_ceil(8), x4 * x4, 0);
     t[0]
 }
 

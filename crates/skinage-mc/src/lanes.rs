@@ -1,4 +1,4 @@
-//! Photon lanes: `W` packets of one batch stepped together, in structure-of-arrays form and
+//! Photon lanes: `L` = 16 packets of one batch stepped together, in structure-of-arrays form and
 //! without branches on the common path, so that the compiler vectorises it (AVX-512 or AVX2
 //! chosen at run time) and no unpredictable branch is taken per step.
 //!
@@ -13,16 +13,21 @@
 //! search does not settle within a few iterations (a near-tangent ray), or that has no end, is
 //! traced by the scalar [`crate::photon::step`] instead, on the same random stream.
 //!
-//! Precision: positions, directions, weights, the Fresnel choice, the interface search and every
-//! tally are f64. The elementary functions of a step (the free-path logarithm, 1 − e^(−μa d), the
-//! deposit-site logarithm, the azimuth's cosine and sine) are evaluated in single precision, to a
-//! few 1e-7 relative (fastmath.rs tests; a free path is exact to 6e-8 absolute, i.e. 1e-8 mm at
-//! μs = 6 mm^-1): they move any tally by about that fraction, far below its statistical error,
-//! and the energy bookkeeping stays exact (the weight tallied as absorbed is the weight the packet
-//! loses). Directions after a Henyey–Greenstein rotation are renormalised.
+//! Precision. Double (f64): positions, weights and every weight sum, the interface search and the
+//! length of a step that ends on a sinusoid, the deposit sites, every tally. Single (f32, one
+//! 512-bit vector for all 16 lanes): directions, free paths, the distance to a plane, the layer's
+//! coefficients, the elementary functions (free-path logarithm, 1 − e^(−μa d), the deposit-site
+//! logarithm, the azimuth's cosine and sine), the spin and the Fresnel choice. These carry
+//! relative errors of a few 1e-7 (fastmath.rs tests): they move any tally by about that fraction,
+//! far below its statistical error, while positions do not drift (each move is made in f64), a
+//! packet reaching a plane is put exactly on it, and the energy bookkeeping stays exact (the
+//! weight tallied as absorbed is the weight the packet loses, both f64). Directions are
+//! renormalised after a Henyey–Greenstein rotation, which uses sin θ = √(ux² + uy²) rather than
+//! √(1 − uz²) (accurate near ±z in single precision). Uniforms have 23 random bits; the free path
+//! −ln(1 − ξ) is therefore at most 15.9 mean free paths (a tail of probability 1.2e-7 per step).
 //!
 //! Determinism: the lanes of a batch are stepped in a fixed order, lane j draws only from stream
-//! (seed, k·W + j), and the elementary functions are exact-operation polynomials (fastmath.rs),
+//! (seed, k·L + j), and the elementary functions are exact-operation polynomials (fastmath.rs),
 //! so a batch gives the same bits on any thread and with any of the vector instruction sets.
 
 // Index loops over the lanes are the form the compiler maps onto single vector instructions.
@@ -31,12 +36,12 @@
 use crate::fastmath::{cos_sin_turn, ln, ln_1p, ln_1p_near_zero, one_minus_exp_neg, LN_1P_NEAR_ZERO_MIN};
 use crate::fresnel::reflectance_cos;
 #[cfg(target_arch = "x86_64")]
-use crate::avx512::{ZMask, Z8};
+use crate::avx512::{ZMask, ZMask16, Z16, Z8};
 use crate::interface::{Search, Sheet, Surface};
 use crate::medium::Medium;
 use crate::photon::{step, Photon, Roulette, MAX_SEGMENTS};
 use crate::rng::{next, stream_state, unit, PhotonRng};
-use crate::simd::{Real, F8, M8, S8, U8, W};
+use crate::simd::{Real, D16, F8, L, M8, N16, S16, U8, V16, W};
 use crate::tally::{PhotonSums, Tally};
 
 /// Iterations of the lanes' joint interface search; a lane not settled by then (a near-tangent ray)
@@ -46,8 +51,9 @@ use crate::tally::{PhotonSums, Tally};
 const LANE_SEARCH_ITERATIONS: usize = 16;
 /// |g| below which scattering is isotropic (as in phase.rs).
 const G_ISOTROPIC: f64 = 1e-6;
-/// 1 − |uz| below which the direction is taken as along ±z in the rotation (as in phase.rs).
-const ONE_MINUS_COSZERO: f64 = 1e-12;
+/// sin²θ of the direction below which it is taken as along ±z in the rotation (|θ| < 1e-15 rad,
+/// as phase.rs's 1 − |uz| < 1e-12 in double precision would be lost in single).
+const SIN2_ZERO: f64 = 1e-30;
 
 /// What a lane needs of its current layer: optics, the indices beyond, and its two surfaces (a
 /// plane's depth, or a sinusoid's parameters).
@@ -110,21 +116,28 @@ fn layer_consts(m: &Medium) -> Vec<LayerConsts> {
 
 /// Per-lane outcome of the vector part of a step.
 struct Outcome {
-    d: F8,
-    cos_t: F8,
-    dw: F8,
-    site: [F8; 3],
-    roulette: F8,
-    up: M8,
-    scalar: M8,
-    transmit: M8,
+    /// Length of the step (mm).
+    d: D16,
+    cos_t: S16,
+    dw: D16,
+    site: [D16; 3],
+    roulette: D16,
+    up: N16,
+    scalar: N16,
+    transmit: N16,
     /// Lanes that lost (won) Russian roulette this step.
-    dies: M8,
-    revived: M8,
+    dies: N16,
+    revived: N16,
     /// Lanes whose segment deposits absorbed weight (live, absorbing layer).
-    deposit: M8,
+    deposit: N16,
     /// Lanes needing a look one by one: scalar steps, crossings, roulette, the segment limit.
-    rare: M8,
+    rare: N16,
+}
+
+/// An empty sheet for each half of the lanes.
+fn no_sheets() -> [Sheet<F8>; 2] {
+    let z = F8::splat(0.0);
+    [Sheet { z_mean: z, amplitude: z, kx: z, ky: z, phase_x: z, phase_y: z }; 2]
 }
 
 /// The packets of one batch in flight, one per lane, with their layers' constants per lane.
@@ -134,84 +147,86 @@ struct Lanes<'m> {
     roulette: Roulette,
     /// Every layer scatters isotropically (the spin needs no rotation).
     isotropic: bool,
-    pos: [F8; 3],
-    u: [F8; 3],
-    w: F8,
-    free_path: F8,
-    mu_a: F8,
-    inv_mu_a: F8,
-    mu_s: F8,
-    inv_mu_s: F8,
-    g: F8,
-    eta_up: F8,
-    eta_down: F8,
-    z_top: F8,
-    z_bot: F8,
-    top_sinusoid: M8,
-    bot_sinusoid: M8,
-    top_sheet: Sheet<F8>,
-    bot_sheet: Sheet<F8>,
-    top_exit: M8,
-    bot_exit: M8,
+    pos: [D16; 3],
+    u: [S16; 3],
+    w: D16,
+    free_path: S16,
+    mu_a: S16,
+    inv_mu_a: S16,
+    mu_s: S16,
+    inv_mu_s: S16,
+    g: S16,
+    eta_up: S16,
+    eta_down: S16,
+    z_top: D16,
+    z_bot: D16,
+    top_sinusoid: N16,
+    bot_sinusoid: N16,
+    /// The sinusoids' parameters, per half of the lanes (the search runs on f64 halves).
+    top_sheet: [Sheet<F8>; 2],
+    bot_sheet: [Sheet<F8>; 2],
+    top_exit: N16,
+    bot_exit: N16,
     /// Rounds of the vector interface search before a lane goes scalar.
     search_iterations: usize,
-    layer: [usize; W],
-    /// Segments travelled (whole numbers, exact in f64) and weight absorbed by each packet, in
-    /// all and in its current layer (handed to the tally when it leaves the layer).
-    segments: F8,
-    absorbed: F8,
-    absorbed_in_layer: F8,
-    active: M8,
+    layer: [usize; L],
+    /// Segments travelled, and weight absorbed by each packet, in all and in its current layer
+    /// (handed to the tally when it leaves the layer).
+    segments: V16,
+    absorbed: D16,
+    absorbed_in_layer: D16,
+    active: N16,
     records_paths: bool,
-    rng: [U8; 4],
+    /// Generator states of lanes 0–7 and 8–15.
+    rng: [[U8; 4]; 2],
     sums: Vec<PhotonSums>,
 }
 
 impl<'m> Lanes<'m> {
-    /// The lanes of batch `batch`: lane j draws from stream batch·W + j.
+    /// The lanes of batch `batch`: lane j draws from stream batch·L + j.
     fn new(m: &'m Medium, roulette: Roulette, seed: u64, batch: u64, search_iterations: usize, tally: &Tally) -> Self {
-        let mut rng = [U8([0; W]); 4];
-        for j in 0..W {
-            let s = stream_state(seed, batch * W as u64 + j as u64);
+        let mut rng = [[U8([0; W]); 4]; 2];
+        for j in 0..L {
+            let s = stream_state(seed, batch * L as u64 + j as u64);
             for k in 0..4 {
-                rng[k].0[j] = s[k];
+                rng[j / W][k].0[j % W] = s[k];
             }
         }
-        let z = F8::splat(0.0);
-        let no = M8([0; W]);
+        let (z, zd) = (S16::splat(0.0), D16::splat(0.0));
+        let no = N16([0; L]);
         Self {
             m,
             consts: layer_consts(m),
             roulette,
             isotropic: m.layers.iter().all(|l| l.phase.g().abs() < G_ISOTROPIC),
-            pos: [z; 3],
+            pos: [zd; 3],
             u: [z; 3],
-            w: z,
+            w: zd,
             free_path: z,
             mu_a: z,
             inv_mu_a: z,
             mu_s: z,
             inv_mu_s: z,
             g: z,
-            eta_up: F8::splat(1.0),
-            eta_down: F8::splat(1.0),
-            z_top: z,
-            z_bot: z,
+            eta_up: S16::splat(1.0),
+            eta_down: S16::splat(1.0),
+            z_top: zd,
+            z_bot: zd,
             top_sinusoid: no,
             bot_sinusoid: no,
-            top_sheet: Sheet { z_mean: z, amplitude: z, kx: z, ky: z, phase_x: z, phase_y: z },
-            bot_sheet: Sheet { z_mean: z, amplitude: z, kx: z, ky: z, phase_x: z, phase_y: z },
+            top_sheet: no_sheets(),
+            bot_sheet: no_sheets(),
             top_exit: no,
             bot_exit: no,
             search_iterations,
-            layer: [0; W],
-            segments: z,
-            absorbed: z,
-            absorbed_in_layer: z,
+            layer: [0; L],
+            segments: V16([0; L]),
+            absorbed: zd,
+            absorbed_in_layer: zd,
             active: no,
             records_paths: !tally.new_photon(m.n_layers()).path_is_empty(),
             rng,
-            sums: (0..W).map(|_| tally.new_photon(m.n_layers())).collect(),
+            sums: (0..L).map(|_| tally.new_photon(m.n_layers())).collect(),
         }
     }
 
@@ -223,7 +238,7 @@ impl<'m> Lanes<'m> {
         let p = Photon::launch(self.m, sums);
         self.set_layer(j, p.layer);
         self.store(j, p);
-        self.active.0[j] = u64::MAX;
+        self.active.0[j] = u32::MAX;
     }
 
     /// Ends the packet in lane j: its sums go to the tally; the lane takes the next photon if
@@ -231,8 +246,8 @@ impl<'m> Lanes<'m> {
     #[inline(always)]
     fn close(&mut self, j: usize, more: bool, tally: &mut Tally) {
         self.leave_layer(j, tally);
-        self.sums[j].add_absorbed(self.absorbed.0[j]);
-        self.absorbed.0[j] = 0.0;
+        self.sums[j].add_absorbed(self.absorbed.lane(j));
+        self.absorbed.set_lane(j, 0.0);
         tally.close_photon(&self.sums[j]);
         self.active.0[j] = 0;
         if more {
@@ -243,8 +258,8 @@ impl<'m> Lanes<'m> {
     /// Lane j's absorption in its layer goes to the tally.
     #[inline(always)]
     fn leave_layer(&mut self, j: usize, tally: &mut Tally) {
-        tally.absorb_in_layer(self.layer[j], self.absorbed_in_layer.0[j]);
-        self.absorbed_in_layer.0[j] = 0.0;
+        tally.absorb_in_layer(self.layer[j], self.absorbed_in_layer.lane(j));
+        self.absorbed_in_layer.set_lane(j, 0.0);
     }
 
     /// Lane j enters `layer`.
@@ -252,29 +267,30 @@ impl<'m> Lanes<'m> {
     fn set_layer(&mut self, j: usize, layer: usize) {
         let c = self.consts[layer];
         self.layer[j] = layer;
-        self.mu_a.0[j] = c.mu_a;
-        self.inv_mu_a.0[j] = c.inv_mu_a;
-        self.mu_s.0[j] = c.mu_s;
-        self.inv_mu_s.0[j] = c.inv_mu_s;
-        self.g.0[j] = c.g;
-        self.eta_up.0[j] = c.eta_up;
-        self.eta_down.0[j] = c.eta_down;
-        self.z_top.0[j] = c.z_top;
-        self.z_bot.0[j] = c.z_bot;
-        let flag = |on: bool| if on { u64::MAX } else { 0 };
+        self.mu_a.0[j] = c.mu_a as f32;
+        self.inv_mu_a.0[j] = c.inv_mu_a as f32;
+        self.mu_s.0[j] = c.mu_s as f32;
+        self.inv_mu_s.0[j] = c.inv_mu_s as f32;
+        self.g.0[j] = c.g as f32;
+        self.eta_up.0[j] = c.eta_up as f32;
+        self.eta_down.0[j] = c.eta_down as f32;
+        self.z_top.set_lane(j, c.z_top);
+        self.z_bot.set_lane(j, c.z_bot);
+        let flag = |on: bool| if on { u32::MAX } else { 0 };
         self.top_sinusoid.0[j] = flag(c.top_sinusoid);
         self.bot_sinusoid.0[j] = flag(c.bot_sinusoid);
         // A sheet is read only in lanes whose layer has that sinusoid, so a plane's stays unset.
-        for (lane, one, on) in [(&mut self.top_sheet, c.top_sheet, c.top_sinusoid), (&mut self.bot_sheet, c.bot_sheet, c.bot_sinusoid)] {
+        let (h, i) = (j / W, j % W);
+        for (lane, one, on) in [(&mut self.top_sheet[h], c.top_sheet, c.top_sinusoid), (&mut self.bot_sheet[h], c.bot_sheet, c.bot_sinusoid)] {
             if !on {
                 continue;
             }
-            lane.z_mean.0[j] = one.z_mean;
-            lane.amplitude.0[j] = one.amplitude;
-            lane.kx.0[j] = one.kx;
-            lane.ky.0[j] = one.ky;
-            lane.phase_x.0[j] = one.phase_x;
-            lane.phase_y.0[j] = one.phase_y;
+            lane.z_mean.0[i] = one.z_mean;
+            lane.amplitude.0[i] = one.amplitude;
+            lane.kx.0[i] = one.kx;
+            lane.ky.0[i] = one.ky;
+            lane.phase_x.0[i] = one.phase_x;
+            lane.phase_y.0[i] = one.phase_y;
         }
         self.top_exit.0[j] = flag(c.top_exit);
         self.bot_exit.0[j] = flag(c.bot_exit);
@@ -283,24 +299,24 @@ impl<'m> Lanes<'m> {
     /// Lane j as a scalar packet (its sums moved out) and back.
     fn load(&mut self, j: usize) -> Photon {
         Photon {
-            pos: self.pos.map(|v| v.0[j]),
-            u: self.u.map(|v| v.0[j]),
-            w: self.w.0[j],
+            pos: self.pos.map(|v| v.lane(j)),
+            u: self.u.map(|v| f64::from(v.0[j])),
+            w: self.w.lane(j),
             layer: self.layer[j],
-            free_path: self.free_path.0[j],
-            segments: self.segments.0[j] as u64,
+            free_path: f64::from(self.free_path.0[j]),
+            segments: u64::from(self.segments.0[j]),
             sums: std::mem::take(&mut self.sums[j]),
         }
     }
 
     fn store(&mut self, j: usize, p: Photon) {
         for k in 0..3 {
-            self.pos[k].0[j] = p.pos[k];
-            self.u[k].0[j] = p.u[k];
+            self.pos[k].set_lane(j, p.pos[k]);
+            self.u[k].0[j] = p.u[k] as f32;
         }
-        self.w.0[j] = p.w;
-        self.free_path.0[j] = p.free_path;
-        self.segments.0[j] = p.segments as f64;
+        self.w.set_lane(j, p.w);
+        self.free_path.0[j] = p.free_path as f32;
+        self.segments.0[j] = p.segments.min(u64::from(u32::MAX)) as u32;
         self.sums[j] = p.sums;
         if p.layer != self.layer[j] {
             self.set_layer(j, p.layer);
@@ -310,12 +326,13 @@ impl<'m> Lanes<'m> {
     /// One step of lane j by the scalar tracer, on the lane's own stream. Returns whether the
     /// packet lives on.
     fn step_scalar(&mut self, j: usize, tally: &mut Tally) -> bool {
-        let mut p = self.load(j);
-        let mut rng = PhotonRng(self.rng.map(|s| s.0[j]));
         self.leave_layer(j, tally);
+        let mut p = self.load(j);
+        let (h, i) = (j / W, j % W);
+        let mut rng = PhotonRng(self.rng[h].map(|s| s.0[i]));
         let alive = step(self.m, self.roulette, &mut p, &mut rng, tally);
         for k in 0..4 {
-            self.rng[k].0[j] = rng.0[k];
+            self.rng[h][k].0[i] = rng.0[k];
         }
         self.store(j, p);
         alive
@@ -325,7 +342,8 @@ impl<'m> Lanes<'m> {
     /// layer are handed over by [`Lanes::leave_layer`]).
     #[inline(always)]
     fn deposit(&self, o: &Outcome, tally: &mut Tally) {
-        tally.deposit_lanes(o.deposit.bits(), &o.dw.0, [&o.site[0].0, &o.site[1].0, &o.site[2].0]);
+        let site = o.site.map(D16::to_array);
+        tally.deposit_lanes(o.deposit.bits(), &o.dw.to_array(), [&site[0], &site[1], &site[2]]);
     }
 
     /// The per-lane part of a step: deposits, paths, then the lanes with rare events one by one;
@@ -334,9 +352,9 @@ impl<'m> Lanes<'m> {
     fn finish_lanes(&mut self, o: &Outcome, photons: u64, launched: &mut u64, tally: &mut Tally) {
         self.deposit(o, tally);
         if self.records_paths {
-            for j in 0..W {
+            for j in 0..L {
                 if self.active.get(j) && !o.scalar.get(j) {
-                    self.sums[j].add_path(self.layer[j], o.d.0[j]);
+                    self.sums[j].add_path(self.layer[j], o.d.lane(j));
                 }
             }
         }
@@ -359,7 +377,7 @@ impl<'m> Lanes<'m> {
     fn finish_rare(&mut self, j: usize, o: &Outcome, tally: &mut Tally) -> bool {
         let layer = self.layer[j];
         if o.transmit.get(j) {
-            let (x, y, w, cos_t) = (self.pos[0].0[j], self.pos[1].0[j], self.w.0[j], o.cos_t.0[j]);
+            let (x, y, w, cos_t) = (self.pos[0].lane(j), self.pos[1].lane(j), self.w.lane(j), f64::from(o.cos_t.0[j]));
             match (o.up.get(j), layer) {
                 (true, 0) => {
                     tally.reflect(&mut self.sums[j], x, y, cos_t, w);
@@ -380,113 +398,162 @@ impl<'m> Lanes<'m> {
             }
         }
         if o.dies.get(j) || o.revived.get(j) {
-            self.sums[j].add_roulette(o.roulette.0[j]);
+            self.sums[j].add_roulette(o.roulette.lane(j));
             if o.dies.get(j) {
                 return false;
             }
-            self.w.0[j] /= self.roulette.chance; // the survivor's weight, w/m [WJ92 ch. 3]
+            let w = self.w.lane(j) / self.roulette.chance; // the survivor's weight, w/m [WJ92 ch. 3]
+            self.w.set_lane(j, w);
         }
-        if self.segments.0[j] > MAX_SEGMENTS as f64 {
-            tally.lose(self.w.0[j]);
+        if u64::from(self.segments.0[j]) > MAX_SEGMENTS {
+            tally.lose(self.w.lane(j));
             return false;
         }
         true
     }
 }
 
-/// Where the step of each lane ends: its free path and length; whether it reaches a surface,
+/// Where the step of each lane ends: its free path and length (in single precision, and in
+/// double precision for the move: exact where a sinusoid is hit); whether it reaches a surface,
 /// the top one (`up`) or the bottom one, and whether that is a sinusoid; the depth of the plane
 /// hit; and whether the scalar tracer must take the step.
 struct Geometry {
-    fp: F8,
-    d: F8,
-    plane: F8,
-    hit: M8,
-    up: M8,
-    sinusoid: M8,
-    scalar: M8,
-    /// Where a sinusoid is hit: (sin P, cos P, sin Q, cos Q) of its phases there (interface.rs).
-    trig: [F8; 4],
+    fp: S16,
+    d: S16,
+    d_wide: D16,
+    plane: D16,
+    hit: N16,
+    up: N16,
+    sinusoid: N16,
+    scalar: N16,
+    /// Where a sinusoid is hit: (sin P, cos P, sin Q, cos Q) of its phases there (interface.rs),
+    /// per half of the lanes.
+    trig: [[F8; 4]; 2],
 }
 
 /// Absorption along the segment: the weight lost, its deposit site and the weight left.
 struct Absorption {
-    dw: F8,
-    site: [F8; 3],
-    w: F8,
+    dw: D16,
+    site: [D16; 3],
+    w: D16,
 }
 
 /// Direction after the step and the Fresnel outcome at the plane.
 struct Turn {
-    u: [F8; 3],
-    cos_t: F8,
-    transmit: M8,
+    u: [S16; 3],
+    cos_t: S16,
+    transmit: N16,
 }
 
 /// Six uniforms per lane, one per use (free path, absorption site, cos θ, azimuth, Fresnel,
-/// roulette), each lane from its own stream; all are drawn every step, used or not. The free
-/// path and roulette get 52 random bits each; site, cos θ, azimuth and the Fresnel choice get
-/// the two 32-bit halves of one draw each (resolution 2^−32, finer than the single precision
-/// in which site and azimuth are evaluated).
+/// roulette), each lane from its own stream: the two 32-bit halves of three draws, all drawn every
+/// step, used or not.
 #[inline(always)]
-fn k_draw(rng: &mut [U8; 4]) -> [F8; 6] {
-    let mut xi = [F8::splat(0.0); 6];
-    for x in xi.iter_mut() {
-        *x = unit::<F8>(next(rng));
+fn k_draw(rng: &mut [[U8; 4]; 2]) -> [S16; 6] {
+    let mut xi = [S16::splat(0.0); 6];
+    for k in 0..3 {
+        let [lo, hi] = [next(&mut rng[0]), next(&mut rng[1])];
+        xi[2 * k] = unit::<S16>(V16::from_words(lo, hi, false));
+        xi[2 * k + 1] = unit::<S16>(V16::from_words(lo, hi, true));
     }
     xi
 }
 
+/// The flags of a kernel's single-precision lanes.
+type Flags<K> = <<K as Kernel>::R as Real>::Mask;
+
 /// Free path, distances to the two surfaces of the layer and the nearest event [WJ92 ch. 3,
 /// "step size", "hit boundary"]: a plane by MCML's formula, a sinusoid by the lanes' joint root
-/// search (interface.rs). A search that stops early, or a step without end, goes scalar.
+/// search (interface.rs) on each half of the lanes in double precision. A search that stops
+/// early, or a step without end, goes scalar.
 #[inline(always)]
-unsafe fn k_geometry<K: SearchKernel>(l: &Lanes, xi_path: &F8) -> Geometry {
-    let c = F8::splat;
-    let (z, uz) = (l.pos[2], l.u[2]);
-    // s = −ln ξ' with ξ' = 1 − ξ in [2^−52, 1], in single precision (module docs): finite always.
-    let fresh = -ln(S8::from_f8(c(1.0) - *xi_path)).to_f8();
-    let fp = F8::select(l.free_path.eq(c(0.0)), fresh, l.free_path);
-    let to_scatter = F8::select(l.mu_s.eq(c(0.0)), c(f64::INFINITY), fp * l.inv_mu_s); // clear layer: ∞
-    let (up, down) = (uz.lt(c(0.0)), c(0.0).lt(uz));
+unsafe fn k_geometry<K: Kernel>(l: &Lanes, xi_path: &S16) -> Geometry {
+    let c = K::R::splat;
     let inf = c(f64::INFINITY);
+    let uz = K::load(&l.u[2]);
+    // s = −ln ξ' with ξ' = 1 − ξ in [2^−23, 1] (module docs): finite always.
+    let fresh = -ln(c(1.0) - K::load(xi_path));
+    let free_path = K::load(&l.free_path);
+    let fp = K::R::select(free_path.eq(c(0.0)), fresh, free_path);
+    let to_scatter = K::R::select(K::load(&l.mu_s).eq(c(0.0)), inf, fp * K::load(&l.inv_mu_s)); // clear layer: ∞
+    let (up, down) = (uz.lt(c(0.0)), c(0.0).lt(uz));
     // The plane ahead (the top one when going up), one division for both.
-    let to_plane = ((F8::select(up, l.z_top, l.z_bot) - z) / uz).max(c(0.0));
-    let mut to_top = F8::select(up & !l.top_sinusoid, to_plane, inf);
-    let mut to_bot = F8::select(down & !l.bot_sinusoid, to_plane, inf);
-    let mut unresolved = up & !up;
-    let (mut trig_top, mut trig_bot) = ([c(0.0); 4], [c(0.0); 4]);
-    let sinusoids = l.active & (l.top_sinusoid | l.bot_sinusoid);
-    if F8::any(sinusoids) {
-        // Below the top surface (σ = −1), above the bottom one (σ = +1).
-        if F8::any(l.active & l.top_sinusoid & l.bot_sinusoid) {
-            // Some layer between two sinusoids: the top one first, then the bottom one up to it.
-            let top = K::first_crossing(&l.top_sheet, l.pos, l.u, c(-1.0), to_scatter, l.active & l.top_sinusoid, l.search_iterations);
-            to_top = F8::select(top.hit, top.t, to_top);
-            let bot = K::first_crossing(&l.bot_sheet, l.pos, l.u, c(1.0), to_scatter.min(to_top), l.active & l.bot_sinusoid, l.search_iterations);
-            to_bot = F8::select(bot.hit, bot.t, to_bot);
-            unresolved = top.unresolved | bot.unresolved;
-            (trig_top, trig_bot) = (top.trig, bot.trig);
-        } else {
-            // At most one sinusoid per lane: one search of each lane's own, up to the plane on the
-            // other side (or the scattering site), so lanes above and below it search together.
-            let on_top = l.top_sinusoid;
-            let s = pick_sheet(on_top, &l.top_sheet, &l.bot_sheet);
-            let sigma = F8::select(on_top, c(-1.0), c(1.0));
-            let found = K::first_crossing(&s, l.pos, l.u, sigma, to_scatter.min(to_top.min(to_bot)), sinusoids, l.search_iterations);
-            to_top = F8::select(found.hit & on_top, found.t, to_top);
-            to_bot = F8::select(found.hit & !on_top, found.t, to_bot);
-            unresolved = found.unresolved;
-            (trig_top, trig_bot) = (found.trig, found.trig);
+    let dz = K::select_wide(up, &l.z_top, &l.z_bot) - l.pos[2];
+    let to_plane = (K::narrow(&dz) / uz).max(c(0.0));
+    let (active, top_sin, bot_sin) = (K::mask(l.active), K::mask(l.top_sinusoid), K::mask(l.bot_sinusoid));
+    let mut to_top = K::R::select(up & !top_sin, to_plane, inf);
+    let mut to_bot = K::R::select(down & !bot_sin, to_plane, inf);
+    let mut open = [M8([0; W]); 2];
+    let sinusoids = active & (top_sin | bot_sin);
+    let searched = K::R::any(sinusoids);
+    let mut exact = [D16::splat(0.0); 2];
+    let (mut trig_top, mut trig_bot) = ([[F8::splat(0.0); 4]; 2], [[F8::splat(0.0); 4]; 2]);
+    if searched {
+        exact = [K::widen(to_top), K::widen(to_bot)];
+        let ts = K::widen(to_scatter);
+        let (searching, tops, bots) = (K::halves(sinusoids), K::halves(active & top_sin), K::halves(active & bot_sin));
+        let u = [K::widen(K::load(&l.u[0])), K::widen(K::load(&l.u[1])), K::widen(uz)];
+        for h in 0..2 {
+            if !F8::any(searching[h]) {
+                continue;
+            }
+            let (p, u, ts) = ([l.pos[0].0[h], l.pos[1].0[h], l.pos[2].0[h]], [u[0].0[h], u[1].0[h], u[2].0[h]], ts.0[h]);
+            let (on_top, on_bot) = (tops[h], bots[h]);
+            let [top, bot] = &mut exact;
+            let (top, bot) = (&mut top.0[h], &mut bot.0[h]);
+            // Below the top surface (σ = −1), above the bottom one (σ = +1).
+            if F8::any(on_top & on_bot) {
+                // Some layer between two sinusoids: the top one first, then the bottom one up to it.
+                let t = K::first_crossing(&l.top_sheet[h], p, u, F8::splat(-1.0), ts, on_top, l.search_iterations);
+                *top = F8::select(t.hit, t.t, *top);
+                let b = K::first_crossing(&l.bot_sheet[h], p, u, F8::splat(1.0), ts.min(*top), on_bot, l.search_iterations);
+                *bot = F8::select(b.hit, b.t, *bot);
+                open[h] = t.unresolved | b.unresolved;
+                (trig_top[h], trig_bot[h]) = (t.trig, b.trig);
+            } else {
+                // At most one sinusoid per lane: one search of each lane's own, up to the plane on
+                // the other side (or the scattering site), so lanes above and below it search together.
+                let s = pick_sheet(on_top, &l.top_sheet[h], &l.bot_sheet[h]);
+                let sigma = F8::select(on_top, F8::splat(-1.0), F8::splat(1.0));
+                let found = K::first_crossing(&s, p, u, sigma, ts.min(top.min(*bot)), searching[h], l.search_iterations);
+                *top = F8::select(found.hit & on_top, found.t, *top);
+                *bot = F8::select(found.hit & !on_top, found.t, *bot);
+                open[h] = found.unresolved;
+                (trig_top[h], trig_bot[h]) = (found.trig, found.trig);
+            }
         }
+        to_top = K::narrow(&exact[0]);
+        to_bot = K::narrow(&exact[1]);
     }
     let hit_top = to_top.lt(to_scatter) & to_top.le(to_bot);
     let hit_bot = to_bot.lt(to_scatter) & to_bot.lt(to_top);
-    let d = F8::select(hit_top, to_top, F8::select(hit_bot, to_bot, to_scatter));
-    let sinusoid = (hit_top & l.top_sinusoid) | (hit_bot & l.bot_sinusoid);
-    let trig = [0, 1, 2, 3].map(|k| F8::select(hit_top, trig_top[k], trig_bot[k]));
-    let scalar = unresolved | d.eq(inf);
-    Geometry { fp, d, plane: F8::select(hit_top, l.z_top, l.z_bot), hit: hit_top | hit_bot, up: hit_top, sinusoid, scalar, trig }
+    let d = K::R::select(hit_top, to_top, K::R::select(hit_bot, to_bot, to_scatter));
+    let sinusoid = (hit_top & top_sin) | (hit_bot & bot_sin);
+    // The move in double precision: a sinusoid's crossing exactly as searched.
+    let mut d_wide = K::widen(d);
+    let mut trig = [[F8::splat(0.0); 4]; 2];
+    if searched {
+        let (ht, hb) = (K::halves(hit_top), K::halves(hit_bot));
+        for h in 0..2 {
+            d_wide.0[h] = F8::select(ht[h], exact[0].0[h], F8::select(hb[h], exact[1].0[h], d_wide.0[h]));
+            for k in 0..4 {
+                trig[h][k] = F8::select(ht[h], trig_top[h][k], trig_bot[h][k]);
+            }
+        }
+    }
+    let scalar = K::join(open[0], open[1]) | d.eq(inf);
+    let plane = K::select_wide(hit_top, &l.z_top, &l.z_bot);
+    Geometry {
+        fp: K::store(fp),
+        d: K::store(d),
+        d_wide,
+        plane,
+        hit: K::flags(hit_top | hit_bot),
+        up: K::flags(hit_top),
+        sinusoid: K::flags(sinusoid),
+        scalar: K::flags(scalar),
+        trig,
+    }
 }
 
 /// Per lane, sheet `a` where `first`, else sheet `b`.
@@ -505,58 +572,55 @@ fn pick_sheet(first: M8, a: &Sheet<F8>, b: &Sheet<F8>) -> Sheet<F8> {
 
 /// Absorption along the segment and its deposit site by inversion (see photon.rs, rng.rs).
 #[inline(always)]
-fn k_absorb(mu_a: &F8, inv_mu_a: &F8, d: &F8, w: &F8, xi_site: &F8, pos: &[F8; 3], u: &[F8; 3]) -> Absorption {
-    let one_minus_att = one_minus_exp_neg(S8::from_f8(*mu_a * *d)).to_f8();
-    let dw = *w * one_minus_att;
+unsafe fn k_absorb<K: Kernel>(l: &Lanes, d: &S16, xi_site: &S16) -> Absorption {
+    let (mu_a, d) = (K::load(&l.mu_a), K::load(d));
+    let one_minus_att = one_minus_exp_neg(mu_a * d);
     // t = −ln(1 − ξ(1 − e^(−μa d)))/μa; when every lane's argument is near 1 (short or weakly
     // absorbing segments, the common case) the cheaper near-zero form serves all lanes.
-    let y = S8::from_f8(-*xi_site * one_minus_att);
-    let near = S8::splat(LN_1P_NEAR_ZERO_MIN).le(y);
-    let ln_arg = if S8::all(near) { ln_1p_near_zero(y) } else { ln_1p(y) }.to_f8();
-    let t = (-ln_arg * *inv_mu_a).min(*d); // μa = 0: y = 0 and t = 0
-    Absorption { dw, site: [pos[0] + u[0] * t, pos[1] + u[1] * t, pos[2] + u[2] * t], w: *w - dw }
+    let y = -K::load(xi_site) * one_minus_att;
+    let near = K::R::splat(LN_1P_NEAR_ZERO_MIN).le(y);
+    let ln_arg = if K::R::all(near) { ln_1p_near_zero(y) } else { ln_1p(y) };
+    let t = (-ln_arg * K::load(&l.inv_mu_a)).min(d); // μa = 0: y = 0 and t = 0
+    let dw = l.w * K::widen(one_minus_att);
+    let site = [0, 1, 2].map(|k| l.pos[k] + K::widen(K::load(&l.u[k]) * t));
+    Absorption { dw, site, w: l.w - dw }
 }
 
 /// New direction after scattering [WJ92 ch. 3, "scattering"]: HG inversion and MCML's rotation
-/// as in phase.rs (isotropic: uniform on the sphere; near ±z: the lab frame).
+/// as in phase.rs, with sin θ of the old direction as √(ux² + uy²) (module docs); isotropic:
+/// uniform on the sphere; along ±z: the lab frame.
 #[inline(always)]
-fn k_spin(g: &F8, xi_cos: &F8, xi_azimuth: &F8, u: &[F8; 3]) -> [F8; 3] {
-    let c = F8::splat;
-    let (g, [ux, uy, uz]) = (*g, *u);
+unsafe fn k_spin<K: Kernel>(l: &Lanes, xi_cos: &S16, xi_azimuth: &S16) -> [S16; 3] {
+    let c = K::R::splat;
+    let (g, xi_cos, [ux, uy, uz]) = (K::load(&l.g), K::load(xi_cos), [K::load(&l.u[0]), K::load(&l.u[1]), K::load(&l.u[2])]);
     let iso = g.abs().lt(c(G_ISOTROPIC));
-    let tmp = (c(1.0) - g * g) / (c(1.0) - g + c(2.0) * g * *xi_cos);
+    let tmp = (c(1.0) - g * g) / (c(1.0) - g + c(2.0) * g * xi_cos);
     let cos_hg = ((c(1.0) + g * g - tmp * tmp) / (c(2.0) * g)).max(c(-1.0)).min(c(1.0));
-    let ct = F8::select(iso, c(2.0) * *xi_cos - c(1.0), cos_hg);
+    let ct = K::R::select(iso, c(2.0) * xi_cos - c(1.0), cos_hg);
     let st = (c(1.0) - ct * ct).max(c(0.0)).sqrt();
-    let (cp, sp) = azimuth(xi_azimuth);
-    let temp = (c(1.0) - uz * uz).sqrt();
-    let frame = c(ONE_MINUS_COSZERO).lt(c(1.0) - uz.abs());
+    let (cp, sp) = cos_sin_turn(K::load(xi_azimuth));
+    let sin2 = ux * ux + uy * uy;
+    let temp = sin2.sqrt();
+    let frame = c(SIN2_ZERO).lt(sin2);
     let plain = iso | !frame;
     let v = [
-        F8::select(plain, st * cp, st * (ux * uz * cp - uy * sp) / temp + ux * ct),
-        F8::select(plain, st * sp, st * (uy * uz * cp + ux * sp) / temp + uy * ct),
-        F8::select(iso, ct, F8::select(frame, -st * cp * temp + uz * ct, F8::select(uz.lt(c(0.0)), -ct, ct))),
+        K::R::select(plain, st * cp, st * (ux * uz * cp - uy * sp) / temp + ux * ct),
+        K::R::select(plain, st * sp, st * (uy * uz * cp + ux * sp) / temp + uy * ct),
+        K::R::select(iso, ct, K::R::select(frame, -st * cp * temp + uz * ct, K::R::select(uz.lt(c(0.0)), -ct, ct))),
     ];
-    // Rotations compound the single-precision error of (cos ψ, sin ψ): renormalise.
+    // Rotations compound the single-precision error: renormalise.
     let inv = c(1.0) / (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]).sqrt();
-    [v[0] * inv, v[1] * inv, v[2] * inv]
-}
-
-/// (cos ψ, sin ψ) of the azimuth ψ = 2πξ, in single precision (module docs).
-#[inline(always)]
-fn azimuth(xi: &F8) -> (F8, F8) {
-    let (c, s) = cos_sin_turn(S8::from_f8(*xi));
-    (c.to_f8(), s.to_f8())
+    [K::store(v[0] * inv), K::store(v[1] * inv), K::store(v[2] * inv)]
 }
 
 /// New direction after isotropic scattering: uniform on the sphere, cos θ = 2ξ − 1 (phase.rs).
 #[inline(always)]
-fn k_spin_isotropic(_g: &F8, xi_cos: &F8, xi_azimuth: &F8, _u: &[F8; 3]) -> [F8; 3] {
-    let c = F8::splat;
-    let ct = c(2.0) * *xi_cos - c(1.0);
+unsafe fn k_spin_isotropic<K: Kernel>(xi_cos: &S16, xi_azimuth: &S16) -> [S16; 3] {
+    let c = K::R::splat;
+    let ct = c(2.0) * K::load(xi_cos) - c(1.0);
     let st = (c(1.0) - ct * ct).max(c(0.0)).sqrt();
-    let (cp, sp) = azimuth(xi_azimuth);
-    [st * cp, st * sp, ct]
+    let (cp, sp) = cos_sin_turn(K::load(xi_azimuth));
+    [K::store(st * cp), K::store(st * sp), K::store(ct)]
 }
 
 /// The Fresnel choice at the surface hit, "all or none" [WJ92 ch. 3, "reflection or
@@ -564,77 +628,119 @@ fn k_spin_isotropic(_g: &F8, xi_cos: &F8, xi_azimuth: &F8, _u: &[F8; 3]) -> [F8;
 /// direction after the step: spun, reflected (u − 2(u·n)n) or refracted (η u + (cos θt − η cos θi) n,
 /// which for a plane is MCML's Snell in direction cosines) [BW99 §1.5.1].
 #[inline(always)]
-fn k_boundary(l: &Lanes, g: &Geometry, spun: &[F8; 3], xi_fresnel: &F8) -> Turn {
-    let c = F8::splat;
-    if !F8::any(g.hit) {
+unsafe fn k_boundary<K: Kernel>(l: &Lanes, g: &Geometry, spun: &[S16; 3], xi_fresnel: &S16) -> Turn {
+    let c = K::R::splat;
+    let hit = K::mask(g.hit);
+    if !K::R::any(hit) {
         // No lane reaches a surface: every lane scatters (the selects below would pick `spun`).
-        return Turn { u: *spun, cos_t: c(0.0), transmit: g.hit };
+        return Turn { u: *spun, cos_t: S16::splat(0.0), transmit: g.hit };
     }
-    let u = l.u;
-    let mut n = [c(0.0), c(0.0), F8::select(u[2].lt(c(0.0)), c(-1.0), c(1.0))];
+    let u = [K::load(&l.u[0]), K::load(&l.u[1]), K::load(&l.u[2])];
+    let mut n = [c(0.0), c(0.0), K::R::select(u[2].lt(c(0.0)), c(-1.0), c(1.0))];
     let mut cos_i = u[2].abs();
-    if F8::any(g.sinusoid) {
-        let (ns, cs) = pick_sheet(g.up, &l.top_sheet, &l.bot_sheet).normal_from_trig(g.trig, u);
-        n = [F8::select(g.sinusoid, ns[0], n[0]), F8::select(g.sinusoid, ns[1], n[1]), F8::select(g.sinusoid, ns[2], n[2])];
-        cos_i = F8::select(g.sinusoid, cs, cos_i);
+    let sinusoid = K::mask(g.sinusoid);
+    if K::R::any(sinusoid) {
+        // The local normal from the search's sines and cosines, per half in double precision.
+        let (on, up) = (K::halves(sinusoid), K::halves(K::mask(g.up)));
+        let uw = u.map(|v| K::widen(v));
+        let (mut ns, mut cs) = ([D16::splat(0.0); 3], D16::splat(0.0));
+        for h in 0..2 {
+            if F8::any(on[h]) {
+                let sheet = pick_sheet(up[h], &l.top_sheet[h], &l.bot_sheet[h]);
+                let (nh, ch) = sheet.normal_from_trig(g.trig[h], [uw[0].0[h], uw[1].0[h], uw[2].0[h]]);
+                (ns[0].0[h], ns[1].0[h], ns[2].0[h], cs.0[h]) = (nh[0], nh[1], nh[2], ch);
+            }
+        }
+        for k in 0..3 {
+            n[k] = K::R::select(sinusoid, K::narrow(&ns[k]), n[k]);
+        }
+        cos_i = K::R::select(sinusoid, K::narrow(&cs), cos_i);
     }
-    let eta = F8::select(g.up, l.eta_up, l.eta_down);
+    let eta = K::R::select(K::mask(g.up), K::load(&l.eta_up), K::load(&l.eta_down));
     let (r, cos_t) = reflectance_cos(eta, cos_i);
-    let reflect = xi_fresnel.lt(r);
+    let reflect = K::load(xi_fresnel).lt(r);
     let mut turned = *spun;
-    for k in 0..3 {
-        let reflected = u[k] - c(2.0) * cos_i * n[k];
-        let refracted = eta * u[k] + (cos_t - eta * cos_i) * n[k];
-        turned[k] = F8::select(g.hit, F8::select(reflect, reflected, refracted), spun[k]);
+    // Components written out (no loop or closure: the compiler keeps them in registers).
+    macro_rules! turn {
+        ($($k:literal)*) => {$(
+            let reflected = u[$k] - c(2.0) * cos_i * n[$k];
+            let refracted = eta * u[$k] + (cos_t - eta * cos_i) * n[$k];
+            turned[$k] = K::store(K::R::select(hit, K::R::select(reflect, reflected, refracted), K::load(&spun[$k])));
+        )*};
     }
-    Turn { u: turned, cos_t, transmit: g.hit & !reflect }
+    turn!(0 1 2);
+    Turn { u: turned, cos_t: K::store(cos_t), transmit: K::flags(hit & !reflect) }
 }
 
 /// Russian roulette below the threshold [WJ92 ch. 3, "photon termination"], then the write-back
 /// (selects: a scalar lane keeps its state and the free path drawn).
 #[inline(always)]
-fn k_commit(l: &mut Lanes, g: &Geometry, a: &Absorption, t: &Turn, xi_roulette: &F8) -> Outcome {
-    let c = F8::splat;
+unsafe fn k_commit<K: Kernel>(l: &mut Lanes, g: &Geometry, a: &Absorption, t: &Turn, xi_roulette: &S16) -> Outcome {
+    let c = K::R::splat;
     let Roulette { weight_threshold, chance } = l.roulette;
     let w = a.w;
+    let (transmit, up, hit, scalar) = (K::mask(t.transmit), K::mask(g.up), K::mask(g.hit), K::mask(g.scalar));
+    let (active, top_exit, bot_exit) = (K::mask(l.active), K::mask(l.top_exit), K::mask(l.bot_exit));
     // A packet leaving the tissue is tallied with its weight; the others play roulette.
-    let escapes = t.transmit & ((g.up & l.top_exit) | (!g.up & l.bot_exit));
-    let low = w.lt(c(weight_threshold)) & !escapes;
-    let survives = c(0.0).lt(w) & xi_roulette.lt(c(chance));
+    let escapes = transmit & ((up & top_exit) | (!up & bot_exit));
+    let zero = D16::splat(0.0);
+    let low: Flags<K> = K::lt_wide(&w, &D16::splat(weight_threshold)) & !escapes;
+    let survives: Flags<K> = K::lt_wide(&zero, &w) & K::load(xi_roulette).lt(c(chance));
     // A survivor's weight is divided by the chance in finish_rare (rare: no vector division).
-    let roulette = F8::select(low, F8::select(survives, w * c(1.0 / chance - 1.0), -w), c(0.0));
-    let [x, y, z] = l.pos;
-    let [ux, uy, uz] = l.u;
-    // A packet reaching a plane is put exactly on it.
-    let moved = [x + ux * g.d, y + uy * g.d, F8::select(g.hit & !g.sinusoid, g.plane, z + uz * g.d)];
-    for k in 0..3 {
-        l.pos[k] = F8::select(g.scalar, l.pos[k], moved[k]);
-        l.u[k] = F8::select(g.scalar, l.u[k], t.u[k]);
+    let gain = w * D16::splat(1.0 / chance - 1.0);
+    let roulette = K::select_wide(low, &K::select_wide(survives, &gain, &(zero - w)), &zero);
+    // The move, in double precision; a packet reaching a plane is put exactly on it.
+    let on_plane = hit & !K::mask(g.sinusoid);
+    macro_rules! commit {
+        ($($k:literal)*) => {$(
+            let uk = K::load(&l.u[$k]);
+            let mut moved = l.pos[$k] + K::widen(uk) * g.d_wide;
+            if $k == 2 {
+                moved = K::select_wide(on_plane, &g.plane, &moved);
+            }
+            l.pos[$k] = K::select_wide(scalar, &l.pos[$k], &moved);
+            l.u[$k] = K::store(K::R::select(scalar, uk, K::load(&t.u[$k])));
+        )*};
     }
-    l.w = F8::select(g.scalar, l.w, w);
-    let carried = (g.fp - g.d * l.mu_s).max(c(0.0));
-    l.free_path = F8::select(g.scalar, g.fp, F8::select(g.hit, carried, c(0.0)));
-    let live = l.active & !g.scalar;
-    let absorbed = F8::select(live, a.dw, c(0.0));
+    commit!(0 1 2);
+    l.w = K::select_wide(scalar, &l.w, &w);
+    let (fp, d) = (K::load(&g.fp), K::load(&g.d));
+    let carried = (fp - d * K::load(&l.mu_s)).max(c(0.0));
+    l.free_path = K::store(K::R::select(scalar, fp, K::R::select(hit, carried, c(0.0))));
+    let live = active & !scalar;
+    let absorbed = K::select_wide(live, &a.dw, &zero);
     l.absorbed = l.absorbed + absorbed;
     l.absorbed_in_layer = l.absorbed_in_layer + absorbed;
-    l.segments = l.segments + F8::select(live, c(1.0), c(0.0));
-    let over = c(MAX_SEGMENTS as f64).lt(l.segments);
-    let rare = (live & (t.transmit | low | over)) | (l.active & g.scalar);
-    let deposit = live & c(0.0).lt(l.mu_a);
-    Outcome { d: g.d, cos_t: t.cos_t, dw: a.dw, site: a.site, roulette, up: g.up, scalar: g.scalar, transmit: t.transmit, dies: low & !survives, revived: low & survives, deposit, rare }
+    l.segments = l.segments.wrapping_add(V16(K::flags(live).0.map(|m| m & 1)));
+    let over = K::mask(V16([MAX_SEGMENTS as u32; L]).lt(l.segments));
+    let rare = (live & (transmit | low | over)) | (active & scalar);
+    let deposit = live & c(0.0).lt(K::load(&l.mu_a));
+    Outcome {
+        d: g.d_wide,
+        cos_t: t.cos_t,
+        dw: a.dw,
+        site: a.site,
+        roulette,
+        up: g.up,
+        scalar: g.scalar,
+        transmit: t.transmit,
+        dies: K::flags(low & !survives),
+        revived: K::flags(low & survives),
+        deposit: K::flags(deposit),
+        rare: K::flags(rare),
+    }
 }
 
 /// The vector part of one step (see the module docs): draw, geometry, absorption, spin, the
 /// boundary and the write-back, inlined into one function per instruction set.
 #[inline(always)]
-unsafe fn k_step<K: SearchKernel>(l: &mut Lanes) -> Outcome {
+unsafe fn k_step<K: Kernel>(l: &mut Lanes) -> Outcome {
     let xi = k_draw(&mut l.rng);
     let g = k_geometry::<K>(l, &xi[0]);
-    let a = k_absorb(&l.mu_a, &l.inv_mu_a, &g.d, &l.w, &xi[1], &l.pos, &l.u);
-    let spun = if l.isotropic { k_spin_isotropic(&l.g, &xi[2], &xi[3], &l.u) } else { k_spin(&l.g, &xi[2], &xi[3], &l.u) };
-    let t = k_boundary(l, &g, &spun, &xi[4]);
-    k_commit(l, &g, &a, &t, &xi[5])
+    let a = k_absorb::<K>(l, &g.d, &xi[1]);
+    let spun = if l.isotropic { k_spin_isotropic::<K>(&xi[2], &xi[3]) } else { k_spin::<K>(l, &xi[2], &xi[3]) };
+    let t = k_boundary::<K>(l, &g, &spun, &xi[4]);
+    k_commit::<K>(l, &g, &a, &t, &xi[5])
 }
 
 /// Stamps out the batch tracer for one instruction set: the lane loop, its vector step and the
@@ -654,42 +760,143 @@ macro_rules! tracer_for {
 }
 
 #[cfg(target_arch = "x86_64")]
-tracer_for!(avx512, RegisterSearch, "avx512f,avx512dq,avx512vl,avx2");
+tracer_for!(avx512, RegisterKernel, "avx512f,avx512dq,avx512vl,avx2");
 #[cfg(target_arch = "x86_64")]
-tracer_for!(avx2, ArraySearch, "avx2");
-tracer_for!(portable, ArraySearch);
+tracer_for!(avx2, ArrayKernel, "avx2");
+tracer_for!(portable, ArrayKernel);
 
-/// How a tracer runs the lanes' interface root search ([`Sheet::first_crossing`]).
-trait SearchKernel {
-    /// # Safety
+/// How a tracer computes: its single-precision lanes `R` (the step's elementary functions, spin
+/// and Fresnel formulas run on them) and the lanes' interface root search ([`Sheet::first_crossing`]).
+trait Kernel {
+    type R: Real;
+    /// # Safety (all methods)
     /// The processor must have the instruction set the kernel uses.
+    unsafe fn load(x: &S16) -> Self::R;
+    unsafe fn store(x: Self::R) -> S16;
+    unsafe fn mask(m: N16) -> <Self::R as Real>::Mask;
+    unsafe fn flags(m: <Self::R as Real>::Mask) -> N16;
+    /// Lanes widened to f64 (exactly), and f64 lanes rounded to f32.
+    unsafe fn widen(x: Self::R) -> D16;
+    unsafe fn narrow(x: &D16) -> Self::R;
+    /// The flags of lanes 0–7 and 8–15 as f64 lane flags, and back.
+    unsafe fn halves(m: <Self::R as Real>::Mask) -> [M8; 2];
+    unsafe fn join(lo: M8, hi: M8) -> <Self::R as Real>::Mask;
+    /// Per lane `a` where `m`, else `b`; and the lanes where a < b (f64 lanes).
+    unsafe fn select_wide(m: <Self::R as Real>::Mask, a: &D16, b: &D16) -> D16;
+    unsafe fn lt_wide(a: &D16, b: &D16) -> <Self::R as Real>::Mask;
     unsafe fn first_crossing(s: &Sheet<F8>, p: [F8; 3], u: [F8; 3], sigma: F8, t_max: F8, search: M8, iterations: usize) -> Search<F8>;
 }
 
-/// The search on the array form `F8`, for any instruction set.
-struct ArraySearch;
+/// The array forms `S16` and `F8`, for any instruction set.
+struct ArrayKernel;
 
-impl SearchKernel for ArraySearch {
+impl Kernel for ArrayKernel {
+    type R = S16;
+    #[inline(always)]
+    unsafe fn load(x: &S16) -> S16 {
+        *x
+    }
+    #[inline(always)]
+    unsafe fn store(x: S16) -> S16 {
+        x
+    }
+    #[inline(always)]
+    unsafe fn mask(m: N16) -> N16 {
+        m
+    }
+    #[inline(always)]
+    unsafe fn flags(m: N16) -> N16 {
+        m
+    }
+    #[inline(always)]
+    unsafe fn widen(x: S16) -> D16 {
+        D16::widen(x)
+    }
+    #[inline(always)]
+    unsafe fn narrow(x: &D16) -> S16 {
+        x.narrow()
+    }
+    #[inline(always)]
+    unsafe fn halves(m: N16) -> [M8; 2] {
+        [m.half(0), m.half(1)]
+    }
+    #[inline(always)]
+    unsafe fn join(lo: M8, hi: M8) -> N16 {
+        N16::from_halves(lo, hi)
+    }
+    #[inline(always)]
+    unsafe fn select_wide(m: N16, a: &D16, b: &D16) -> D16 {
+        D16::select(m, *a, *b)
+    }
+    #[inline(always)]
+    unsafe fn lt_wide(a: &D16, b: &D16) -> N16 {
+        a.lt(*b)
+    }
     #[inline(always)]
     unsafe fn first_crossing(s: &Sheet<F8>, p: [F8; 3], u: [F8; 3], sigma: F8, t_max: F8, search: M8, iterations: usize) -> Search<F8> {
         s.first_crossing(p, u, sigma, t_max, search, iterations)
     }
 }
 
-/// The same search, with the same operations, on AVX-512 registers (avx512.rs): the array form's
-/// search loop is compiled into mixed 128/256/512-bit code, this one into 512-bit code only.
+/// The same operations on AVX-512 registers (avx512.rs): the array forms of these formulas are
+/// compiled into mixed 128/256/512-bit code, these into 512-bit code only.
 #[cfg(target_arch = "x86_64")]
-struct RegisterSearch;
+struct RegisterKernel;
 
 #[cfg(target_arch = "x86_64")]
-impl SearchKernel for RegisterSearch {
+impl Kernel for RegisterKernel {
+    type R = Z16;
+    // SAFETY (all): the caller guarantees AVX-512F/DQ (this kernel runs in the AVX-512 tracer only).
+    #[inline(always)]
+    unsafe fn load(x: &S16) -> Z16 {
+        unsafe { Z16::load(x) }
+    }
+    #[inline(always)]
+    unsafe fn store(x: Z16) -> S16 {
+        x.store()
+    }
+    #[inline(always)]
+    unsafe fn mask(m: N16) -> ZMask16 {
+        ZMask16::from_flags(m)
+    }
+    #[inline(always)]
+    unsafe fn flags(m: ZMask16) -> N16 {
+        m.to_flags()
+    }
+    #[inline(always)]
+    unsafe fn widen(x: Z16) -> D16 {
+        let [lo, hi] = x.widen();
+        D16([lo.store(), hi.store()])
+    }
+    #[inline(always)]
+    unsafe fn narrow(x: &D16) -> Z16 {
+        unsafe { Z16::narrow(Z8::load(&x.0[0]), Z8::load(&x.0[1])) }
+    }
+    #[inline(always)]
+    unsafe fn halves(m: ZMask16) -> [M8; 2] {
+        m.halves().map(ZMask::to_flags)
+    }
+    #[inline(always)]
+    unsafe fn join(lo: M8, hi: M8) -> ZMask16 {
+        ZMask16::join(ZMask::from_flags(lo), ZMask::from_flags(hi))
+    }
+    #[inline(always)]
+    unsafe fn select_wide(m: ZMask16, a: &D16, b: &D16) -> D16 {
+        let [lo, hi] = m.halves();
+        let z = |x: &F8| unsafe { Z8::load(x) };
+        D16([Z8::select(lo, z(&a.0[0]), z(&b.0[0])).store(), Z8::select(hi, z(&a.0[1]), z(&b.0[1])).store()])
+    }
+    #[inline(always)]
+    unsafe fn lt_wide(a: &D16, b: &D16) -> ZMask16 {
+        let z = |x: &F8| unsafe { Z8::load(x) };
+        ZMask16::join(z(&a.0[0]).lt(z(&b.0[0])), z(&a.0[1]).lt(z(&b.0[1])))
+    }
     #[inline(always)]
     unsafe fn first_crossing(s: &Sheet<F8>, p: [F8; 3], u: [F8; 3], sigma: F8, t_max: F8, search: M8, iterations: usize) -> Search<F8> {
-        // SAFETY: the caller guarantees AVX-512F/DQ (this kernel runs in the AVX-512 tracer only).
         let z = |x: F8| unsafe { Z8::load(&x) };
         let sheet = Sheet { z_mean: z(s.z_mean), amplitude: z(s.amplitude), kx: z(s.kx), ky: z(s.ky), phase_x: z(s.phase_x), phase_y: z(s.phase_y) };
-        let r = sheet.first_crossing(p.map(z), u.map(z), z(sigma), z(t_max), ZMask::from_m8(search), iterations);
-        Search { t: r.t.store(), hit: r.hit.to_m8(), unresolved: r.unresolved.to_m8(), trig: r.trig.map(Z8::store) }
+        let r = sheet.first_crossing(p.map(z), u.map(z), z(sigma), z(t_max), ZMask::from_flags(search), iterations);
+        Search { t: r.t.store(), hit: r.hit.to_flags(), unresolved: r.unresolved.to_flags(), trig: r.trig.map(Z8::store) }
     }
 }
 
@@ -722,10 +929,10 @@ fn trace_batch_searching(m: &Medium, roulette: Roulette, seed: u64, batch: u64, 
 ///
 /// # Safety
 /// The processor must have the instruction set that `K` uses.
-unsafe fn trace_lanes<K: SearchKernel>(m: &Medium, roulette: Roulette, seed: u64, batch: u64, photons: u64, search_iterations: usize, tally: &mut Tally) {
+unsafe fn trace_lanes<K: Kernel>(m: &Medium, roulette: Roulette, seed: u64, batch: u64, photons: u64, search_iterations: usize, tally: &mut Tally) {
     let mut lanes = Lanes::new(m, roulette, seed, batch, search_iterations, tally);
     let mut launched = 0;
-    for j in 0..W {
+    for j in 0..L {
         if launched < photons {
             lanes.launch(j);
             launched += 1;

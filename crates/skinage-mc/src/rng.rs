@@ -63,11 +63,13 @@ pub fn next<T: Word>(s: &mut [T; 4]) -> T {
     out
 }
 
-/// ξ uniform in [0, 1) on the grid k·2^−52, from the top 52 bits of `x` placed in the mantissa
-/// of a number in [1, 2) (bit operations only, so it vectorises).
+/// ξ uniform in [0, 1) on the grid k·2^−p (p = 52 in double, 23 in single precision), from the
+/// top p bits of the word `x` placed in the mantissa of a number in [1, 2) (bit operations only,
+/// so it vectorises).
 #[inline(always)]
 pub fn unit<R: Real>(x: R::Bits) -> R {
-    R::from_bits((x >> 12) | R::bits_splat(0x3ff0_0000_0000_0000)) - R::splat(1.0)
+    let f = &R::FORMAT;
+    R::from_bits((x >> (f.exp_mask.count_ones() + 1)) | R::bits_splat(f.one_bits)) - R::splat(1.0)
 }
 
 /// The state of stream `stream` of a run seeded with `seed` (see the module docs).

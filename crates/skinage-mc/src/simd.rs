@@ -1,6 +1,9 @@
-//! Eight-lane numbers for the photon lanes: plain arrays with element-wise operations, which the
+//! Lane numbers for the photon lanes: plain arrays with element-wise operations, which the
 //! compiler turns into single vector instructions (AVX-512, AVX2 or SSE2, whichever the caller is
-//! compiled for), and the [`Real`] trait that lets one formula serve `f64` and `F8` alike.
+//! compiled for), and the [`Real`] trait that lets one formula serve `f64`, `F8` and `S16` alike.
+//! The tracer runs [`L`] = 16 lanes: single precision in `S16` (one 512-bit vector), double
+//! precision in `D16`, two `F8` halves of eight lanes (the 8-wide f64 form compiles well; 16-wide
+//! f64 arrays were compiled into much slower code, docs/transport.md).
 //!
 //! Every operation is IEEE-exact per element (+, −, ×, ÷, √, comparisons, bit moves); min and max
 //! are defined by comparison and select, so every instruction set gives the same bits.
@@ -10,8 +13,10 @@
 
 use std::ops::{Add, BitAnd, BitOr, BitXor, Div, Mul, Neg, Not, Shl, Shr, Sub};
 
-/// Lanes per vector.
+/// f64 lanes per `F8`.
 pub const W: usize = 8;
+/// Lanes of the photon tracer: f32 lanes per `S16`, two `F8` halves per `D16`.
+pub const L: usize = 16;
 
 /// Eight f64 lanes.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -28,34 +33,186 @@ pub struct U8(pub [u64; W]);
 #[repr(align(64))]
 pub struct M8(pub [u64; W]);
 
-/// Eight f32 lanes (the elementary functions in single precision, see fastmath.rs).
+/// Sixteen f32 lanes.
 #[derive(Clone, Copy, Debug, PartialEq)]
-#[repr(align(32))]
-pub struct S8(pub [f32; W]);
+#[repr(align(64))]
+pub struct S16(pub [f32; L]);
 
-/// Eight u32 lanes: the bits of an `S8`.
+/// Sixteen u32 lanes: the bits of an `S16`, or lane counters.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
-#[repr(align(32))]
-pub struct V8(pub [u32; W]);
+#[repr(align(64))]
+pub struct V16(pub [u32; L]);
 
-/// Eight u32 lane flags.
+/// Sixteen lane flags, each all ones (true) or all zeros (false).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
-#[repr(align(32))]
-pub struct N8(pub [u32; W]);
+#[repr(align(64))]
+pub struct N16(pub [u32; L]);
 
-impl S8 {
-    /// Each lane rounded to single precision.
+/// Sixteen f64 lanes as two `F8` halves (lanes 0–7 and 8–15).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct D16(pub [F8; 2]);
+
+macro_rules! compare32 {
+    ($self:ident, $o:ident, $op:tt) => {{
+        let mut r = [0u32; L];
+        for i in 0..L {
+            r[i] = if $self.0[i] $op $o.0[i] { u32::MAX } else { 0 };
+        }
+        N16(r)
+    }};
+}
+
+impl S16 {
+    /// Half `h` (lanes 8h..8h + 8) widened to f64 (exactly).
     #[inline(always)]
-    pub fn from_f8(x: F8) -> S8 {
-        S8(x.0.map(|a| a as f32))
+    pub fn half(self, h: usize) -> F8 {
+        let mut r = [0.0; W];
+        for i in 0..W {
+            r[i] = f64::from(self.0[W * h + i]);
+        }
+        F8(r)
     }
 
-    /// Each lane widened back (exactly).
+    /// Lanes from two f64 halves, each rounded to single precision.
     #[inline(always)]
-    pub fn to_f8(self) -> F8 {
-        F8(self.0.map(f64::from))
+    pub fn from_halves(lo: F8, hi: F8) -> S16 {
+        let mut r = [0.0; L];
+        for i in 0..W {
+            r[i] = lo.0[i] as f32;
+            r[W + i] = hi.0[i] as f32;
+        }
+        S16(r)
     }
 }
+
+impl V16 {
+    /// The low (`upper` false) or high 32 bits of each lane's word, lanes 0–7 from `lo` and
+    /// 8–15 from `hi`.
+    #[inline(always)]
+    pub fn from_words(lo: U8, hi: U8, upper: bool) -> V16 {
+        let k = if upper { 32 } else { 0 };
+        let mut r = [0; L];
+        for i in 0..W {
+            r[i] = (lo.0[i] >> k) as u32;
+            r[W + i] = (hi.0[i] >> k) as u32;
+        }
+        V16(r)
+    }
+
+    #[inline(always)]
+    pub fn wrapping_add(self, o: V16) -> V16 {
+        let mut r = self.0;
+        for i in 0..L {
+            r[i] = self.0[i].wrapping_add(o.0[i]);
+        }
+        V16(r)
+    }
+
+    /// Lanes where self < o (unsigned).
+    #[inline(always)]
+    pub fn lt(self, o: V16) -> N16 {
+        compare32!(self, o, <)
+    }
+}
+
+impl N16 {
+    /// The flag of lane `i`.
+    #[inline(always)]
+    pub fn get(&self, i: usize) -> bool {
+        self.0[i] != 0
+    }
+
+    /// The flags as the low 16 bits of an integer (lane i is bit i).
+    #[inline(always)]
+    pub fn bits(&self) -> u32 {
+        (0..L).fold(0, |b, i| b | ((self.0[i] & 1) << i))
+    }
+
+    /// Half `h` of the flags as f64 lane flags.
+    #[inline(always)]
+    pub fn half(self, h: usize) -> M8 {
+        let mut r = [0; W];
+        for i in 0..W {
+            r[i] = if self.0[W * h + i] != 0 { u64::MAX } else { 0 };
+        }
+        M8(r)
+    }
+
+    /// Flags from two f64 halves.
+    #[inline(always)]
+    pub fn from_halves(lo: M8, hi: M8) -> N16 {
+        let mut r = [0; L];
+        for i in 0..W {
+            r[i] = lo.0[i] as u32;
+            r[W + i] = hi.0[i] as u32;
+        }
+        N16(r)
+    }
+}
+
+impl D16 {
+    #[inline(always)]
+    pub fn splat(x: f64) -> D16 {
+        D16([F8::splat(x); 2])
+    }
+
+    #[inline(always)]
+    pub fn lane(&self, j: usize) -> f64 {
+        self.0[j / W].0[j % W]
+    }
+
+    #[inline(always)]
+    pub fn set_lane(&mut self, j: usize, v: f64) {
+        self.0[j / W].0[j % W] = v;
+    }
+
+    /// The sixteen lanes in order.
+    #[inline(always)]
+    pub fn to_array(self) -> [f64; L] {
+        let mut r = [0.0; L];
+        r[..W].copy_from_slice(&self.0[0].0);
+        r[W..].copy_from_slice(&self.0[1].0);
+        r
+    }
+
+    /// Single-precision lanes widened (exactly).
+    #[inline(always)]
+    pub fn widen(s: S16) -> D16 {
+        D16([s.half(0), s.half(1)])
+    }
+
+    /// Each lane rounded to single precision.
+    #[inline(always)]
+    pub fn narrow(self) -> S16 {
+        S16::from_halves(self.0[0], self.0[1])
+    }
+
+    #[inline(always)]
+    pub fn select(m: N16, a: D16, b: D16) -> D16 {
+        D16([F8::select(m.half(0), a.0[0], b.0[0]), F8::select(m.half(1), a.0[1], b.0[1])])
+    }
+
+    #[inline(always)]
+    pub fn lt(self, o: D16) -> N16 {
+        N16::from_halves(self.0[0].lt(o.0[0]), self.0[1].lt(o.0[1]))
+    }
+}
+
+macro_rules! by_halves {
+    ($tr:ident, $f:ident) => {
+        impl $tr for D16 {
+            type Output = D16;
+            #[inline(always)]
+            fn $f(self, o: D16) -> D16 {
+                D16([$tr::$f(self.0[0], o.0[0]), $tr::$f(self.0[1], o.0[1])])
+            }
+        }
+    };
+}
+
+by_halves!(Add, add);
+by_halves!(Sub, sub);
+by_halves!(Mul, mul);
 
 macro_rules! lanewise {
     ($t:ident, $tr:ident, $f:ident, |$a:ident, $b:ident| $e:expr) => {
@@ -64,7 +221,7 @@ macro_rules! lanewise {
             #[inline(always)]
             fn $f(self, o: $t) -> $t {
                 let mut r = self.0;
-                for i in 0..W {
+                for i in 0..r.len() {
                     let ($a, $b) = (self.0[i], o.0[i]);
                     r[i] = $e;
                 }
@@ -83,14 +240,14 @@ lanewise!(U8, BitOr, bitor, |a, b| a | b);
 lanewise!(U8, BitXor, bitxor, |a, b| a ^ b);
 lanewise!(M8, BitAnd, bitand, |a, b| a & b);
 lanewise!(M8, BitOr, bitor, |a, b| a | b);
-lanewise!(S8, Add, add, |a, b| a + b);
-lanewise!(S8, Sub, sub, |a, b| a - b);
-lanewise!(S8, Mul, mul, |a, b| a * b);
-lanewise!(S8, Div, div, |a, b| a / b);
-lanewise!(V8, BitAnd, bitand, |a, b| a & b);
-lanewise!(V8, BitOr, bitor, |a, b| a | b);
-lanewise!(N8, BitAnd, bitand, |a, b| a & b);
-lanewise!(N8, BitOr, bitor, |a, b| a | b);
+lanewise!(S16, Add, add, |a, b| a + b);
+lanewise!(S16, Sub, sub, |a, b| a - b);
+lanewise!(S16, Mul, mul, |a, b| a * b);
+lanewise!(S16, Div, div, |a, b| a / b);
+lanewise!(V16, BitAnd, bitand, |a, b| a & b);
+lanewise!(V16, BitOr, bitor, |a, b| a | b);
+lanewise!(N16, BitAnd, bitand, |a, b| a & b);
+lanewise!(N16, BitOr, bitor, |a, b| a | b);
 
 impl Neg for F8 {
     type Output = F8;
@@ -108,35 +265,35 @@ impl Not for M8 {
     }
 }
 
-impl Neg for S8 {
-    type Output = S8;
+impl Neg for S16 {
+    type Output = S16;
     #[inline(always)]
-    fn neg(self) -> S8 {
-        S8(self.0.map(|a| -a))
+    fn neg(self) -> S16 {
+        S16(self.0.map(|a| -a))
     }
 }
 
-impl Not for N8 {
-    type Output = N8;
+impl Not for N16 {
+    type Output = N16;
     #[inline(always)]
-    fn not(self) -> N8 {
-        N8(self.0.map(|a| !a))
+    fn not(self) -> N16 {
+        N16(self.0.map(|a| !a))
     }
 }
 
-impl Shl<u32> for V8 {
-    type Output = V8;
+impl Shl<u32> for V16 {
+    type Output = V16;
     #[inline(always)]
-    fn shl(self, k: u32) -> V8 {
-        V8(self.0.map(|a| a << k))
+    fn shl(self, k: u32) -> V16 {
+        V16(self.0.map(|a| a << k))
     }
 }
 
-impl Shr<u32> for V8 {
-    type Output = V8;
+impl Shr<u32> for V16 {
+    type Output = V16;
     #[inline(always)]
-    fn shr(self, k: u32) -> V8 {
-        V8(self.0.map(|a| a >> k))
+    fn shr(self, k: u32) -> V16 {
+        V16(self.0.map(|a| a >> k))
     }
 }
 
@@ -249,7 +406,7 @@ pub const SINGLE: Format = Format {
 };
 
 /// What the shared formulas (fastmath.rs, fresnel.rs) need of a number: `f64`/`f32` are one
-/// lane, `F8`/`S8` eight. Comparisons give a `Mask`, chosen between with [`Real::select`].
+/// lane, `F8`/`S16` eight. Comparisons give a `Mask`, chosen between with [`Real::select`].
 pub trait Real: Copy + Add<Output = Self> + Sub<Output = Self> + Mul<Output = Self> + Div<Output = Self> + Neg<Output = Self> {
     const FORMAT: Format;
     type Mask: Copy + BitAnd<Output = Self::Mask> + BitOr<Output = Self::Mask> + Not<Output = Self::Mask>;
@@ -477,78 +634,68 @@ impl Real for f32 {
     }
 }
 
-macro_rules! compare32 {
-    ($self:ident, $o:ident, $op:tt) => {{
-        let mut r = [0u32; W];
-        for i in 0..W {
-            r[i] = if $self.0[i] $op $o.0[i] { u32::MAX } else { 0 };
-        }
-        N8(r)
-    }};
-}
-
-impl Real for S8 {
+impl Real for S16 {
     const FORMAT: Format = SINGLE;
-    type Mask = N8;
-    type Bits = V8;
+    type Mask = N16;
+    type Bits = V16;
     #[inline(always)]
-    fn splat(x: f64) -> S8 {
-        S8([x as f32; W])
+    fn splat(x: f64) -> S16 {
+        S16([x as f32; L])
     }
     #[inline(always)]
-    fn bits_splat(x: u64) -> V8 {
-        V8([x as u32; W])
+    fn bits_splat(x: u64) -> V16 {
+        V16([x as u32; L])
     }
     #[inline(always)]
-    fn to_bits(self) -> V8 {
-        V8(self.0.map(f32::to_bits))
+    fn to_bits(self) -> V16 {
+        V16(self.0.map(f32::to_bits))
     }
     #[inline(always)]
-    fn from_bits(b: V8) -> S8 {
-        S8(b.0.map(f32::from_bits))
+    fn from_bits(b: V16) -> S16 {
+        S16(b.0.map(f32::from_bits))
     }
     #[inline(always)]
-    fn bits_sub(a: V8, b: V8) -> V8 {
+    fn bits_sub(a: V16, b: V16) -> V16 {
         let mut r = a.0;
-        for i in 0..W {
+        for i in 0..L {
             r[i] = a.0[i].wrapping_sub(b.0[i]);
         }
-        V8(r)
+        V16(r)
     }
     #[inline(always)]
-    fn bits_eq(a: V8, b: V8) -> N8 {
+    fn bits_eq(a: V16, b: V16) -> N16 {
         compare32!(a, b, ==)
     }
     #[inline(always)]
-    fn lt(self, o: S8) -> N8 {
+    fn lt(self, o: S16) -> N16 {
         compare32!(self, o, <)
     }
     #[inline(always)]
-    fn le(self, o: S8) -> N8 {
+    fn le(self, o: S16) -> N16 {
         compare32!(self, o, <=)
     }
     #[inline(always)]
-    fn eq(self, o: S8) -> N8 {
+    fn eq(self, o: S16) -> N16 {
         compare32!(self, o, ==)
     }
     #[inline(always)]
-    fn select(m: N8, a: S8, b: S8) -> S8 {
+    fn select(m: N16, a: S16, b: S16) -> S16 {
         let mut r = a.0;
-        for i in 0..W {
+        for i in 0..L {
             r[i] = f32::from_bits((a.0[i].to_bits() & m.0[i]) | (b.0[i].to_bits() & !m.0[i]));
         }
-        S8(r)
+        S16(r)
     }
     #[inline(always)]
-    fn sqrt(self) -> S8 {
-        S8(self.0.map(f32::sqrt))
+    fn sqrt(self) -> S16 {
+        S16(self.0.map(f32::sqrt))
     }
     #[inline(always)]
-    fn all(m: N8) -> bool {
+    fn all(m: N16) -> bool {
         m.0.iter().fold(u32::MAX, |a, &b| a & b) != 0
     }
     #[inline(always)]
-    fn any(m: N8) -> bool {
+    fn any(m: N16) -> bool {
         m.0.iter().fold(0, |a, &b| a | b) != 0
     }
 }

@@ -9,7 +9,7 @@ use std::f64::consts::PI;
 
 use crate::config::Grid;
 use crate::result::{Exits, RunResult};
-use crate::simd::W;
+use crate::simd::L;
 
 /// ⌊v⌋ for v ≥ 0, capped at `cap` (NaN gives 0).
 #[inline(always)]
@@ -195,7 +195,7 @@ impl Tally {
     /// weight dw[j] at site[j] (x, y, z in mm), as [`Tally::deposit`] without the layer sum. The
     /// depth bins of all lanes are computed together (one vector operation each).
     #[inline(always)]
-    pub fn deposit_lanes(&mut self, lanes: u32, dw: &[f64; W], site: [&[f64; W]; 3]) {
+    pub fn deposit_lanes(&mut self, lanes: u32, dw: &[f64; L], site: [&[f64; L]; 3]) {
         let (nz, inv_dz) = (self.grid.nz, self.inv_dz);
         let iz = site[2].map(|z| bin(z * inv_dz, nz));
         let mut rest = lanes;
