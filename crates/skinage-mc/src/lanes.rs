@@ -246,8 +246,8 @@ impl<'m> Lanes<'m> {
     #[inline(always)]
     fn close(&mut self, j: usize, more: bool, tally: &mut Tally) {
         self.leave_layer(j, tally);
-        self.sums[j].add_absorbed(self.absorbed.lane(j));
-        self.absorbed.set_lane(j, 0.0);
+        self.sums[j].add_absorbed(self.absorbed.0[j]);
+        self.absorbed.0[j] = 0.0;
         tally.close_photon(&self.sums[j]);
         self.active.0[j] = 0;
         if more {
@@ -258,8 +258,8 @@ impl<'m> Lanes<'m> {
     /// Lane j's absorption in its layer goes to the tally.
     #[inline(always)]
     fn leave_layer(&mut self, j: usize, tally: &mut Tally) {
-        tally.absorb_in_layer(self.layer[j], self.absorbed_in_layer.lane(j));
-        self.absorbed_in_layer.set_lane(j, 0.0);
+        tally.absorb_in_layer(self.layer[j], self.absorbed_in_layer.0[j]);
+        self.absorbed_in_layer.0[j] = 0.0;
     }
 
     /// Lane j enters `layer`.
@@ -274,8 +274,8 @@ impl<'m> Lanes<'m> {
         self.g.0[j] = c.g as f32;
         self.eta_up.0[j] = c.eta_up as f32;
         self.eta_down.0[j] = c.eta_down as f32;
-        self.z_top.set_lane(j, c.z_top);
-        self.z_bot.set_lane(j, c.z_bot);
+        self.z_top.0[j] = c.z_top;
+        self.z_bot.0[j] = c.z_bot;
         let flag = |on: bool| if on { u32::MAX } else { 0 };
         self.top_sinusoid.0[j] = flag(c.top_sinusoid);
         self.bot_sinusoid.0[j] = flag(c.bot_sinusoid);
@@ -299,9 +299,9 @@ impl<'m> Lanes<'m> {
     /// Lane j as a scalar packet (its sums moved out) and back.
     fn load(&mut self, j: usize) -> Photon {
         Photon {
-            pos: self.pos.map(|v| v.lane(j)),
+            pos: self.pos.map(|v| v.0[j]),
             u: self.u.map(|v| f64::from(v.0[j])),
-            w: self.w.lane(j),
+            w: self.w.0[j],
             layer: self.layer[j],
             free_path: f64::from(self.free_path.0[j]),
             segments: u64::from(self.segments.0[j]),
@@ -311,10 +311,10 @@ impl<'m> Lanes<'m> {
 
     fn store(&mut self, j: usize, p: Photon) {
         for k in 0..3 {
-            self.pos[k].set_lane(j, p.pos[k]);
+            self.pos[k].0[j] = p.pos[k];
             self.u[k].0[j] = p.u[k] as f32;
         }
-        self.w.set_lane(j, p.w);
+        self.w.0[j] = p.w;
         self.free_path.0[j] = p.free_path as f32;
         self.segments.0[j] = p.segments.min(u64::from(u32::MAX)) as u32;
         self.sums[j] = p.sums;
@@ -342,8 +342,7 @@ impl<'m> Lanes<'m> {
     /// layer are handed over by [`Lanes::leave_layer`]).
     #[inline(always)]
     fn deposit(&self, o: &Outcome, tally: &mut Tally) {
-        let site = o.site.map(D16::to_array);
-        tally.deposit_lanes(o.deposit.bits(), &o.dw.to_array(), [&site[0], &site[1], &site[2]]);
+        tally.deposit_lanes(o.deposit.bits(), &o.dw.0, [&o.site[0].0, &o.site[1].0, &o.site[2].0]);
     }
 
     /// The per-lane part of a step: deposits, paths, then the lanes with rare events one by one;
@@ -354,7 +353,7 @@ impl<'m> Lanes<'m> {
         if self.records_paths {
             for j in 0..L {
                 if self.active.get(j) && !o.scalar.get(j) {
-                    self.sums[j].add_path(self.layer[j], o.d.lane(j));
+                    self.sums[j].add_path(self.layer[j], o.d.0[j]);
                 }
             }
         }
@@ -377,7 +376,7 @@ impl<'m> Lanes<'m> {
     fn finish_rare(&mut self, j: usize, o: &Outcome, tally: &mut Tally) -> bool {
         let layer = self.layer[j];
         if o.transmit.get(j) {
-            let (x, y, w, cos_t) = (self.pos[0].lane(j), self.pos[1].lane(j), self.w.lane(j), f64::from(o.cos_t.0[j]));
+            let (x, y, w, cos_t) = (self.pos[0].0[j], self.pos[1].0[j], self.w.0[j], f64::from(o.cos_t.0[j]));
             match (o.up.get(j), layer) {
                 (true, 0) => {
                     tally.reflect(&mut self.sums[j], x, y, cos_t, w);
@@ -398,15 +397,15 @@ impl<'m> Lanes<'m> {
             }
         }
         if o.dies.get(j) || o.revived.get(j) {
-            self.sums[j].add_roulette(o.roulette.lane(j));
+            self.sums[j].add_roulette(o.roulette.0[j]);
             if o.dies.get(j) {
                 return false;
             }
-            let w = self.w.lane(j) / self.roulette.chance; // the survivor's weight, w/m [WJ92 ch. 3]
-            self.w.set_lane(j, w);
+            let w = self.w.0[j] / self.roulette.chance; // the survivor's weight, w/m [WJ92 ch. 3]
+            self.w.0[j] = w;
         }
         if u64::from(self.segments.0[j]) > MAX_SEGMENTS {
-            tally.lose(self.w.lane(j));
+            tally.lose(self.w.0[j]);
             return false;
         }
         true
@@ -497,17 +496,16 @@ unsafe fn k_geometry<K: Kernel>(l: &Lanes, xi_path: &S16) -> Geometry {
             if !F8::any(searching[h]) {
                 continue;
             }
-            let (p, u, ts) = ([l.pos[0].0[h], l.pos[1].0[h], l.pos[2].0[h]], [u[0].0[h], u[1].0[h], u[2].0[h]], ts.0[h]);
+            let (p, u, ts) = ([l.pos[0].half(h), l.pos[1].half(h), l.pos[2].half(h)], [u[0].half(h), u[1].half(h), u[2].half(h)], ts.half(h));
             let (on_top, on_bot) = (tops[h], bots[h]);
-            let [top, bot] = &mut exact;
-            let (top, bot) = (&mut top.0[h], &mut bot.0[h]);
+            let (mut top, mut bot) = (exact[0].half(h), exact[1].half(h));
             // Below the top surface (σ = −1), above the bottom one (σ = +1).
             if F8::any(on_top & on_bot) {
                 // Some layer between two sinusoids: the top one first, then the bottom one up to it.
                 let t = K::first_crossing(&l.top_sheet[h], p, u, F8::splat(-1.0), ts, on_top, l.search_iterations);
-                *top = F8::select(t.hit, t.t, *top);
-                let b = K::first_crossing(&l.bot_sheet[h], p, u, F8::splat(1.0), ts.min(*top), on_bot, l.search_iterations);
-                *bot = F8::select(b.hit, b.t, *bot);
+                top = F8::select(t.hit, t.t, top);
+                let b = K::first_crossing(&l.bot_sheet[h], p, u, F8::splat(1.0), ts.min(top), on_bot, l.search_iterations);
+                bot = F8::select(b.hit, b.t, bot);
                 open[h] = t.unresolved | b.unresolved;
                 (trig_top[h], trig_bot[h]) = (t.trig, b.trig);
             } else {
@@ -515,12 +513,14 @@ unsafe fn k_geometry<K: Kernel>(l: &Lanes, xi_path: &S16) -> Geometry {
                 // the other side (or the scattering site), so lanes above and below it search together.
                 let s = pick_sheet(on_top, &l.top_sheet[h], &l.bot_sheet[h]);
                 let sigma = F8::select(on_top, F8::splat(-1.0), F8::splat(1.0));
-                let found = K::first_crossing(&s, p, u, sigma, ts.min(top.min(*bot)), searching[h], l.search_iterations);
-                *top = F8::select(found.hit & on_top, found.t, *top);
-                *bot = F8::select(found.hit & !on_top, found.t, *bot);
+                let found = K::first_crossing(&s, p, u, sigma, ts.min(top.min(bot)), searching[h], l.search_iterations);
+                top = F8::select(found.hit & on_top, found.t, top);
+                bot = F8::select(found.hit & !on_top, found.t, bot);
                 open[h] = found.unresolved;
                 (trig_top[h], trig_bot[h]) = (found.trig, found.trig);
             }
+            exact[0].set_half(h, top);
+            exact[1].set_half(h, bot);
         }
         to_top = K::narrow(&exact[0]);
         to_bot = K::narrow(&exact[1]);
@@ -535,7 +535,7 @@ unsafe fn k_geometry<K: Kernel>(l: &Lanes, xi_path: &S16) -> Geometry {
     if searched {
         let (ht, hb) = (K::halves(hit_top), K::halves(hit_bot));
         for h in 0..2 {
-            d_wide.0[h] = F8::select(ht[h], exact[0].0[h], F8::select(hb[h], exact[1].0[h], d_wide.0[h]));
+            d_wide.set_half(h, F8::select(ht[h], exact[0].half(h), F8::select(hb[h], exact[1].half(h), d_wide.half(h))));
             for k in 0..4 {
                 trig[h][k] = F8::select(ht[h], trig_top[h][k], trig_bot[h][k]);
             }
@@ -647,8 +647,11 @@ unsafe fn k_boundary<K: Kernel>(l: &Lanes, g: &Geometry, spun: &[S16; 3], xi_fre
         for h in 0..2 {
             if F8::any(on[h]) {
                 let sheet = pick_sheet(up[h], &l.top_sheet[h], &l.bot_sheet[h]);
-                let (nh, ch) = sheet.normal_from_trig(g.trig[h], [uw[0].0[h], uw[1].0[h], uw[2].0[h]]);
-                (ns[0].0[h], ns[1].0[h], ns[2].0[h], cs.0[h]) = (nh[0], nh[1], nh[2], ch);
+                let (nh, ch) = sheet.normal_from_trig(g.trig[h], [uw[0].half(h), uw[1].half(h), uw[2].half(h)]);
+                for k in 0..3 {
+                    ns[k].set_half(h, nh[k]);
+                }
+                cs.set_half(h, ch);
             }
         }
         for k in 0..3 {
@@ -866,11 +869,11 @@ impl Kernel for RegisterKernel {
     #[inline(always)]
     unsafe fn widen(x: Z16) -> D16 {
         let [lo, hi] = x.widen();
-        D16([lo.store(), hi.store()])
+        D16::from_halves(lo.store(), hi.store())
     }
     #[inline(always)]
     unsafe fn narrow(x: &D16) -> Z16 {
-        unsafe { Z16::narrow(Z8::load(&x.0[0]), Z8::load(&x.0[1])) }
+        unsafe { Z16::narrow(Z8::load(&x.half(0)), Z8::load(&x.half(1))) }
     }
     #[inline(always)]
     unsafe fn halves(m: ZMask16) -> [M8; 2] {
@@ -884,12 +887,12 @@ impl Kernel for RegisterKernel {
     unsafe fn select_wide(m: ZMask16, a: &D16, b: &D16) -> D16 {
         let [lo, hi] = m.halves();
         let z = |x: &F8| unsafe { Z8::load(x) };
-        D16([Z8::select(lo, z(&a.0[0]), z(&b.0[0])).store(), Z8::select(hi, z(&a.0[1]), z(&b.0[1])).store()])
+        D16::from_halves(Z8::select(lo, z(&a.half(0)), z(&b.half(0))).store(), Z8::select(hi, z(&a.half(1)), z(&b.half(1))).store())
     }
     #[inline(always)]
     unsafe fn lt_wide(a: &D16, b: &D16) -> ZMask16 {
         let z = |x: &F8| unsafe { Z8::load(x) };
-        ZMask16::join(z(&a.0[0]).lt(z(&b.0[0])), z(&a.0[1]).lt(z(&b.0[1])))
+        ZMask16::join(z(&a.half(0)).lt(z(&b.half(0))), z(&a.half(1)).lt(z(&b.half(1))))
     }
     #[inline(always)]
     unsafe fn first_crossing(s: &Sheet<F8>, p: [F8; 3], u: [F8; 3], sigma: F8, t_max: F8, search: M8, iterations: usize) -> Search<F8> {

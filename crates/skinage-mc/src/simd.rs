@@ -48,9 +48,10 @@ pub struct V16(pub [u32; L]);
 #[repr(align(64))]
 pub struct N16(pub [u32; L]);
 
-/// Sixteen f64 lanes as two `F8` halves (lanes 0–7 and 8–15).
+/// Sixteen f64 lanes, operated on as two `F8` halves (lanes 0–7 and 8–15).
 #[derive(Clone, Copy, Debug, PartialEq)]
-pub struct D16(pub [F8; 2]);
+#[repr(align(64))]
+pub struct D16(pub [f64; L]);
 
 macro_rules! compare32 {
     ($self:ident, $o:ident, $op:tt) => {{
@@ -153,48 +154,50 @@ impl N16 {
 impl D16 {
     #[inline(always)]
     pub fn splat(x: f64) -> D16 {
-        D16([F8::splat(x); 2])
+        D16([x; L])
+    }
+
+    /// Half `h` (lanes 8h..8h + 8).
+    #[inline(always)]
+    pub fn half(&self, h: usize) -> F8 {
+        let mut r = [0.0; W];
+        r.copy_from_slice(&self.0[W * h..W * h + W]);
+        F8(r)
     }
 
     #[inline(always)]
-    pub fn lane(&self, j: usize) -> f64 {
-        self.0[j / W].0[j % W]
+    pub fn set_half(&mut self, h: usize, v: F8) {
+        self.0[W * h..W * h + W].copy_from_slice(&v.0);
     }
 
     #[inline(always)]
-    pub fn set_lane(&mut self, j: usize, v: f64) {
-        self.0[j / W].0[j % W] = v;
-    }
-
-    /// The sixteen lanes in order.
-    #[inline(always)]
-    pub fn to_array(self) -> [f64; L] {
-        let mut r = [0.0; L];
-        r[..W].copy_from_slice(&self.0[0].0);
-        r[W..].copy_from_slice(&self.0[1].0);
+    pub fn from_halves(lo: F8, hi: F8) -> D16 {
+        let mut r = D16([0.0; L]);
+        r.set_half(0, lo);
+        r.set_half(1, hi);
         r
     }
 
     /// Single-precision lanes widened (exactly).
     #[inline(always)]
     pub fn widen(s: S16) -> D16 {
-        D16([s.half(0), s.half(1)])
+        D16::from_halves(s.half(0), s.half(1))
     }
 
     /// Each lane rounded to single precision.
     #[inline(always)]
     pub fn narrow(self) -> S16 {
-        S16::from_halves(self.0[0], self.0[1])
+        S16::from_halves(self.half(0), self.half(1))
     }
 
     #[inline(always)]
     pub fn select(m: N16, a: D16, b: D16) -> D16 {
-        D16([F8::select(m.half(0), a.0[0], b.0[0]), F8::select(m.half(1), a.0[1], b.0[1])])
+        D16::from_halves(F8::select(m.half(0), a.half(0), b.half(0)), F8::select(m.half(1), a.half(1), b.half(1)))
     }
 
     #[inline(always)]
     pub fn lt(self, o: D16) -> N16 {
-        N16::from_halves(self.0[0].lt(o.0[0]), self.0[1].lt(o.0[1]))
+        N16::from_halves(self.half(0).lt(o.half(0)), self.half(1).lt(o.half(1)))
     }
 }
 
@@ -204,7 +207,7 @@ macro_rules! by_halves {
             type Output = D16;
             #[inline(always)]
             fn $f(self, o: D16) -> D16 {
-                D16([$tr::$f(self.0[0], o.0[0]), $tr::$f(self.0[1], o.0[1])])
+                D16::from_halves($tr::$f(self.half(0), o.half(0)), $tr::$f(self.half(1), o.half(1)))
             }
         }
     };
