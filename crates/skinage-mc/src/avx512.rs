@@ -284,6 +284,12 @@ impl Z16 {
 }
 
 impl ZMask16 {
+    /// The flags as the low 16 bits of an integer (lane i is bit i).
+    #[inline(always)]
+    pub fn bits(self) -> u32 {
+        u32::from(self.0)
+    }
+
     /// The flags of lanes 0–7 and 8–15.
     #[inline(always)]
     pub fn halves(self) -> [ZMask; 2] {

@@ -128,10 +128,11 @@ struct Outcome {
     /// Lanes that lost (won) Russian roulette this step.
     dies: N16,
     revived: N16,
-    /// Lanes whose segment deposits absorbed weight (live, absorbing layer).
-    deposit: N16,
-    /// Lanes needing a look one by one: scalar steps, crossings, roulette, the segment limit.
-    rare: N16,
+    /// Lanes (bit j for lane j) whose segment deposits absorbed weight (live, absorbing layer).
+    deposit: u32,
+    /// Lanes (bit j for lane j) needing a look one by one: scalar steps, crossings, roulette, the
+    /// segment limit.
+    rare: u32,
 }
 
 /// An empty sheet for each half of the lanes.
@@ -342,7 +343,7 @@ impl<'m> Lanes<'m> {
     /// layer are handed over by [`Lanes::leave_layer`]).
     #[inline(always)]
     fn deposit(&self, o: &Outcome, tally: &mut Tally) {
-        tally.deposit_lanes(o.deposit.bits(), &o.dw.0, [&o.site[0].0, &o.site[1].0, &o.site[2].0]);
+        tally.deposit_lanes(o.deposit, &o.dw.0, [&o.site[0].0, &o.site[1].0, &o.site[2].0]);
     }
 
     /// The per-lane part of a step: deposits, paths, then the lanes with rare events one by one;
@@ -357,7 +358,7 @@ impl<'m> Lanes<'m> {
                 }
             }
         }
-        let mut rare = o.rare.bits();
+        let mut rare = o.rare;
         while rare != 0 {
             let j = rare.trailing_zeros() as usize;
             rare &= rare - 1;
@@ -729,8 +730,8 @@ unsafe fn k_commit<K: Kernel>(l: &mut Lanes, g: &Geometry, a: &Absorption, t: &T
         transmit: t.transmit,
         dies: K::flags(low & !survives),
         revived: K::flags(low & survives),
-        deposit: K::flags(deposit),
-        rare: K::flags(rare),
+        deposit: K::bits(deposit),
+        rare: K::bits(rare),
     }
 }
 
@@ -778,6 +779,8 @@ trait Kernel {
     unsafe fn store(x: Self::R) -> S16;
     unsafe fn mask(m: N16) -> <Self::R as Real>::Mask;
     unsafe fn flags(m: <Self::R as Real>::Mask) -> N16;
+    /// The flags as the low 16 bits of an integer (lane i is bit i).
+    unsafe fn bits(m: <Self::R as Real>::Mask) -> u32;
     /// Lanes widened to f64 (exactly), and f64 lanes rounded to f32.
     unsafe fn widen(x: Self::R) -> D16;
     unsafe fn narrow(x: &D16) -> Self::R;
@@ -810,6 +813,10 @@ impl Kernel for ArrayKernel {
     #[inline(always)]
     unsafe fn flags(m: N16) -> N16 {
         m
+    }
+    #[inline(always)]
+    unsafe fn bits(m: N16) -> u32 {
+        m.bits()
     }
     #[inline(always)]
     unsafe fn widen(x: S16) -> D16 {
@@ -865,6 +872,10 @@ impl Kernel for RegisterKernel {
     #[inline(always)]
     unsafe fn flags(m: ZMask16) -> N16 {
         m.to_flags()
+    }
+    #[inline(always)]
+    unsafe fn bits(m: ZMask16) -> u32 {
+        m.bits()
     }
     #[inline(always)]
     unsafe fn widen(x: Z16) -> D16 {
@@ -941,7 +952,7 @@ unsafe fn trace_lanes<K: Kernel>(m: &Medium, roulette: Roulette, seed: u64, batc
             launched += 1;
         }
     }
-    while lanes.active.bits() != 0 {
+    while S16::any(lanes.active) {
         // SAFETY: the caller guarantees K's instruction set.
         let o = unsafe { k_step::<K>(&mut lanes) };
         lanes.finish_lanes(&o, photons, &mut launched, tally);
