@@ -138,27 +138,43 @@ pub fn ln_1p<R: Real>(y: R) -> R {
 /// error grows like |θ|·2^−53.
 #[inline(always)]
 pub fn sin_cos<R: Real>(theta: R) -> (R, R) {
-    let (c, s) = cos_sin_quarters(theta * R::splat(std::f64::consts::FRAC_2_PI));
+    let f = &R::FORMAT;
+    let (c, s) = cos_sin_quarters(theta * R::splat(std::f64::consts::FRAC_2_PI), f.sin_terms, f.cos_terms);
+    (s, c)
+}
+
+/// Terms of the sine and cosine series in [`sin_cos_coarse`]: truncation below 2e-14 and 4e-13
+/// on |θ| ≤ π/4 [AS64 4.3.65–66, next term].
+const COARSE_TERMS: (usize, usize) = (6, 6);
+
+/// [`sin_cos`] with six terms of each series instead of the precision's full count (in double
+/// precision): absolute error below 1e-12 plus the argument's rounding, for the interface root
+/// search, whose clearance tolerance is 1e-10 mm on amplitudes below 1 mm (interface.rs).
+#[inline(always)]
+pub fn sin_cos_coarse<R: Real>(theta: R) -> (R, R) {
+    let f = &R::FORMAT;
+    let (c, s) = cos_sin_quarters(theta * R::splat(std::f64::consts::FRAC_2_PI), COARSE_TERMS.0.min(f.sin_terms), COARSE_TERMS.1.min(f.cos_terms));
     (s, c)
 }
 
 /// (cos 2πξ, sin 2πξ) for ξ in [0, 1), by [`cos_sin_quarters`] of 4ξ.
 #[inline(always)]
 pub fn cos_sin_turn<R: Real>(xi: R) -> (R, R) {
-    cos_sin_quarters(R::splat(4.0) * xi)
+    let f = &R::FORMAT;
+    cos_sin_quarters(R::splat(4.0) * xi, f.sin_terms, f.cos_terms)
 }
 
 /// (cos vπ/2, sin vπ/2) for |v| < 2^(p−2) (p the mantissa bits): v = q + r with integer q and
 /// |r| ≤ ½, θ = rπ/2, Taylor series of sin θ and cos θ (|θ| ≤ π/4) [AS64 4.3.65–66], then a
-/// rotation by q quarter turns (q mod 4 from the low bits of the rounded v, also for v < 0).
+/// rotation by q quarter turns (q mod 4 from the low bits of the rounded v, also for v < 0);
+/// `sin_terms` and `cos_terms` terms of the two series.
 #[inline(always)]
-fn cos_sin_quarters<R: Real>(v: R) -> (R, R) {
-    let f = &R::FORMAT;
+fn cos_sin_quarters<R: Real>(v: R, sin_terms: usize, cos_terms: usize) -> (R, R) {
     let (q, q_bits) = round_split(v);
     let theta = (v - q) * R::splat(std::f64::consts::FRAC_PI_2);
     let t2 = theta * theta;
-    let s = theta + theta * t2 * series(t2, lowest(&SIN_SERIES, f.sin_terms));
-    let c = R::splat(1.0) - t2 * series(t2, lowest(&COS_SERIES, f.cos_terms));
+    let s = theta + theta * t2 * series(t2, lowest(&SIN_SERIES, sin_terms));
+    let c = R::splat(1.0) - t2 * series(t2, lowest(&COS_SERIES, cos_terms));
     // Quarter turns: q odd maps (c, s) to (−s, c); q = 2 or 3 (mod 4) negates both.
     let odd = R::bits_eq(q_bits & R::bits_splat(1), R::bits_splat(1));
     let half = R::bits_eq(q_bits & R::bits_splat(2), R::bits_splat(2));
@@ -268,6 +284,20 @@ mod tests {
             let tol = 8.0 * f64::EPSILON * (1.0 + theta.abs());
             assert!((s - s0).abs() < tol && (c - c0).abs() < tol, "θ = {theta}");
         }
+    }
+
+    #[test]
+    fn coarse_sin_cos_is_within_its_stated_error() {
+        // 1e-12 absolute plus the argument's rounding (as for sin_cos), against the library.
+        let mut worst: f64 = 0.0;
+        for i in -20_000..20_000 {
+            let theta = i as f64 * 0.0377 + 1e-3;
+            let (s, c) = sin_cos_coarse(theta);
+            let (s0, c0) = theta.sin_cos();
+            let excess = (s - s0).abs().max((c - c0).abs()) - 8.0 * f64::EPSILON * (1.0 + theta.abs());
+            worst = worst.max(excess);
+        }
+        assert!(worst < 1e-12, "worst excess {worst}");
     }
 
     #[test]

@@ -7,7 +7,7 @@
 //! [Har96] Hart (1996), "Sphere tracing", The Visual Computer 12:527 (conservative advancement
 //!         with a Lipschitz bound, never stepping over a root).
 
-use crate::fastmath::sin_cos;
+use crate::fastmath::{sin_cos, sin_cos_coarse};
 use crate::simd::Real;
 
 /// Clearance (mm) at or below which a ray is taken to be on a corrugated surface.
@@ -181,8 +181,9 @@ impl<R: Real> Sheet<R> {
                 break;
             }
             // Clearance h (positive on the packet's side) and dh/dt at distance t.
-            let (sp, cp) = sin_cos(p0 + alpha * t);
-            let (sq, cq) = sin_cos(q0 + beta * t);
+            // Sines and cosines to 1e-12 (fastmath.rs): h to 1e-12·A, far below ON_SURFACE_MM.
+            let (sp, cp) = sin_cos_coarse(p0 + alpha * t);
+            let (sq, cq) = sin_cos_coarse(q0 + beta * t);
             let h = sigma * (self.z_mean + self.amplitude * sp * sq - (p[2] + u[2] * t));
             let dh = sigma * (self.amplitude * (alpha * cp * sq + beta * sp * cq) - u[2]);
             let cross = !done & h.le(c(ON_SURFACE_MM)) & dh.lt(c(0.0));
