@@ -16,7 +16,7 @@
 use std::arch::x86_64::*;
 use std::ops::{Add, BitAnd, BitOr, Div, Mul, Neg, Not, Shl, Shr, Sub};
 
-use crate::simd::{Format, Real, DOUBLE, F8, L, M8, N16, S16, SINGLE, W};
+use crate::simd::{Format, Real, D16, DOUBLE, F8, L, M8, N16, S16, SINGLE, V16, W};
 
 const _: () = assert!(W == 8 && L == 16, "a Z8 holds eight f64 lanes, a Z16 sixteen f32 lanes");
 
@@ -268,6 +268,13 @@ register!(Z16, ZBits16, ZMask16, u16, __m512, __m512i, f32, u32, S16, N16, SINGL
     isub = _mm512_sub_epi32, icmpeq = _mm512_cmpeq_epi32_mask, sllv = _mm512_sllv_epi32, srlv = _mm512_srlv_epi32, movepi = _mm512_movepi32_mask, movm = _mm512_movm_epi32);
 
 impl Z16 {
+    /// Per lane, entry `index` of a sixteen-entry table.
+    #[inline(always)]
+    pub fn permute(table: &[f32; L], index: &V16) -> Z16 {
+        // SAFETY: as above.
+        unsafe { Z16(_mm512_permutexvar_ps(_mm512_loadu_si512(index.0.as_ptr().cast()), _mm512_loadu_ps(table.as_ptr()))) }
+    }
+
     /// The lanes widened to f64 (exactly): lanes 0–7 and 8–15.
     #[inline(always)]
     pub fn widen(self) -> [Z8; 2] {
@@ -280,6 +287,20 @@ impl Z16 {
     pub fn narrow(lo: Z8, hi: Z8) -> Z16 {
         // SAFETY: as above.
         unsafe { Z16(_mm512_insertf32x8::<1>(_mm512_castps256_ps512(_mm512_cvtpd_ps(lo.0)), _mm512_cvtpd_ps(hi.0))) }
+    }
+}
+
+impl Z8 {
+    /// Per lane of sixteen, entry `index` of a sixteen-entry table.
+    #[inline(always)]
+    pub fn permute(table: &[f64; L], index: &V16) -> D16 {
+        // SAFETY: as above. The low four bits of each index pick one of the two halves' entries.
+        unsafe {
+            let (lo, hi) = (_mm512_loadu_pd(table.as_ptr()), _mm512_loadu_pd(table[W..].as_ptr()));
+            let i = _mm512_loadu_si512(index.0.as_ptr().cast());
+            let half = |k: __m256i| Z8(_mm512_permutex2var_pd(lo, _mm512_cvtepu32_epi64(k), hi)).store();
+            D16::from_halves(half(_mm512_castsi512_si256(i)), half(_mm512_extracti64x4_epi64::<1>(i)))
+        }
     }
 }
 

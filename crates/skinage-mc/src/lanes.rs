@@ -55,27 +55,68 @@ const G_ISOTROPIC: f64 = 1e-6;
 /// as phase.rs's 1 − |uz| < 1e-12 in double precision would be lost in single).
 const SIN2_ZERO: f64 = 1e-30;
 
-/// What a lane needs of its current layer: optics, the indices beyond, and its two surfaces (a
-/// plane's depth, or a sinusoid's parameters).
-#[derive(Clone, Copy, Debug)]
-struct LayerConsts {
-    mu_a: f64,
-    inv_mu_a: f64,
-    mu_s: f64,
-    inv_mu_s: f64,
-    g: f64,
+/// The layers' coefficients and surfaces as tables by layer, which every step reads per lane
+/// (a lane's layer is all that changes when it crosses an interface). Single-precision tables are
+/// padded to at least `L` entries (for a look-up by permutation when there are at most `L` layers).
+struct LayerTable {
+    n: usize,
+    mu_a: Vec<f32>,
+    inv_mu_a: Vec<f32>,
+    mu_s: Vec<f32>,
+    inv_mu_s: Vec<f32>,
+    g: Vec<f32>,
     /// η = n_layer / n_beyond at the top and at the bottom.
-    eta_up: f64,
-    eta_down: f64,
-    z_top: f64,
-    z_bot: f64,
-    top_sinusoid: bool,
-    bot_sinusoid: bool,
-    top_sheet: Sheet<f64>,
-    bot_sheet: Sheet<f64>,
-    /// Crossing the top (bottom) surface of this layer leaves the tissue.
-    top_exit: bool,
-    bot_exit: bool,
+    eta_up: Vec<f32>,
+    eta_down: Vec<f32>,
+    /// 1 where the top (bottom) surface of the layer is a sinusoid, else 0.
+    top_sinusoid: Vec<f32>,
+    bot_sinusoid: Vec<f32>,
+    /// Depth (mm) of the top and bottom plane of each layer.
+    z_top: Vec<f64>,
+    z_bot: Vec<f64>,
+    /// The surfaces as sheets (a plane as a sheet of zero amplitude, never searched): surface l is
+    /// the top of layer l and the bottom of layer l − 1.
+    sheet: Sheet<Vec<f64>>,
+}
+
+impl LayerTable {
+    fn new(m: &Medium) -> Self {
+        let n = m.n_layers();
+        let pad = |v: Vec<f64>| padded(v.iter().map(|&x| x as f32).collect());
+        let per_layer = |f: &dyn Fn(usize) -> f64| (0..n).map(f).collect::<Vec<f64>>();
+        let layer = |l: usize| &m.layers[l];
+        let sinusoid = |s: usize| if matches!(m.surfaces[s], Surface::Sinusoid { .. }) { 1.0 } else { 0.0 };
+        let sheets: Vec<Sheet<f64>> = m.surfaces.iter().map(sheet).collect();
+        let field = |f: fn(&Sheet<f64>) -> f64| padded(sheets.iter().map(f).collect::<Vec<f64>>());
+        LayerTable {
+            n,
+            mu_a: pad(per_layer(&|l| layer(l).mu_a)),
+            inv_mu_a: pad(per_layer(&|l| if layer(l).mu_a > 0.0 { 1.0 / layer(l).mu_a } else { 0.0 })),
+            mu_s: pad(per_layer(&|l| layer(l).mu_s)),
+            inv_mu_s: pad(per_layer(&|l| layer(l).inv_mu_s)),
+            g: pad(per_layer(&|l| layer(l).phase.g())),
+            eta_up: pad(per_layer(&|l| layer(l).eta / if l == 0 { m.eta_above } else { m.layers[l - 1].eta })),
+            eta_down: pad(per_layer(&|l| layer(l).eta / if l + 1 == n { m.eta_below } else { m.layers[l + 1].eta })),
+            top_sinusoid: pad(per_layer(&sinusoid)),
+            bot_sinusoid: pad(per_layer(&|l| sinusoid(l + 1))),
+            z_top: padded(per_layer(&|l| m.surfaces[l].band().0)),
+            z_bot: padded(per_layer(&|l| m.surfaces[l + 1].band().0)),
+            sheet: Sheet {
+                z_mean: field(|s| s.z_mean),
+                amplitude: field(|s| s.amplitude),
+                kx: field(|s| s.kx),
+                ky: field(|s| s.ky),
+                phase_x: field(|s| s.phase_x),
+                phase_y: field(|s| s.phase_y),
+            },
+        }
+    }
+}
+
+/// `v` padded with zeros to at least `L` entries.
+fn padded<T: Copy + Default>(mut v: Vec<T>) -> Vec<T> {
+    v.resize(v.len().max(L), T::default());
+    v
 }
 
 /// A surface as a sheet (a plane as a sheet of zero amplitude, never searched).
@@ -88,30 +129,12 @@ fn sheet(s: &Surface) -> Sheet<f64> {
     }
 }
 
-fn layer_consts(m: &Medium) -> Vec<LayerConsts> {
-    let n = m.n_layers();
-    (0..n)
-        .map(|l| {
-            let (top, bot, lay) = (&m.surfaces[l], &m.surfaces[l + 1], &m.layers[l]);
-            LayerConsts {
-                mu_a: lay.mu_a,
-                inv_mu_a: if lay.mu_a > 0.0 { 1.0 / lay.mu_a } else { 0.0 },
-                mu_s: lay.mu_s,
-                inv_mu_s: lay.inv_mu_s,
-                g: lay.phase.g(),
-                eta_up: lay.eta / if l == 0 { m.eta_above } else { m.layers[l - 1].eta },
-                eta_down: lay.eta / if l + 1 == n { m.eta_below } else { m.layers[l + 1].eta },
-                z_top: top.band().0,
-                z_bot: bot.band().0,
-                top_sinusoid: matches!(top, Surface::Sinusoid { .. }),
-                bot_sinusoid: matches!(bot, Surface::Sinusoid { .. }),
-                top_sheet: sheet(top),
-                bot_sheet: sheet(bot),
-                top_exit: l == 0,
-                bot_exit: l + 1 == n,
-            }
-        })
-        .collect()
+/// Per half of the lanes, the sheets of surfaces `surface` (one index per lane).
+#[inline(always)]
+unsafe fn lookup_sheets<K: Kernel>(t: &LayerTable, surface: &V16) -> [Sheet<F8>; 2] {
+    let f = |v: &[f64]| unsafe { K::lookup_wide(v, surface) };
+    let (z, a, kx, ky, px, py) = (f(&t.sheet.z_mean), f(&t.sheet.amplitude), f(&t.sheet.kx), f(&t.sheet.ky), f(&t.sheet.phase_x), f(&t.sheet.phase_y));
+    [0, 1].map(|h| Sheet { z_mean: z.half(h), amplitude: a.half(h), kx: kx.half(h), ky: ky.half(h), phase_x: px.half(h), phase_y: py.half(h) })
 }
 
 /// Per-lane outcome of the vector part of a step.
@@ -124,7 +147,12 @@ struct Outcome {
     roulette: D16,
     up: N16,
     scalar: N16,
-    transmit: N16,
+    /// Lanes that leave the tissue this step.
+    escapes: N16,
+    /// Lanes (bit j for lane j) that entered the next layer this step, and every lane's layer
+    /// during the step.
+    crossed: u32,
+    left: V16,
     /// Lanes that lost (won) Russian roulette this step.
     dies: N16,
     revived: N16,
@@ -135,16 +163,10 @@ struct Outcome {
     rare: u32,
 }
 
-/// An empty sheet for each half of the lanes.
-fn no_sheets() -> [Sheet<F8>; 2] {
-    let z = F8::splat(0.0);
-    [Sheet { z_mean: z, amplitude: z, kx: z, ky: z, phase_x: z, phase_y: z }; 2]
-}
-
 /// The packets of one batch in flight, one per lane, with their layers' constants per lane.
 struct Lanes<'m> {
     m: &'m Medium,
-    consts: Vec<LayerConsts>,
+    table: LayerTable,
     roulette: Roulette,
     /// Every layer scatters isotropically (the spin needs no rotation).
     isotropic: bool,
@@ -152,25 +174,10 @@ struct Lanes<'m> {
     u: [S16; 3],
     w: D16,
     free_path: S16,
-    mu_a: S16,
-    inv_mu_a: S16,
-    mu_s: S16,
-    inv_mu_s: S16,
-    g: S16,
-    eta_up: S16,
-    eta_down: S16,
-    z_top: D16,
-    z_bot: D16,
-    top_sinusoid: N16,
-    bot_sinusoid: N16,
-    /// The sinusoids' parameters, per half of the lanes (the search runs on f64 halves).
-    top_sheet: [Sheet<F8>; 2],
-    bot_sheet: [Sheet<F8>; 2],
-    top_exit: N16,
-    bot_exit: N16,
     /// Rounds of the vector interface search before a lane goes scalar.
     search_iterations: usize,
-    layer: [usize; L],
+    /// Each lane's layer.
+    layer: V16,
     /// Segments travelled, and weight absorbed by each packet, in all and in its current layer
     /// (handed to the tally when it leaves the layer).
     segments: V16,
@@ -197,30 +204,15 @@ impl<'m> Lanes<'m> {
         let no = N16([0; L]);
         Self {
             m,
-            consts: layer_consts(m),
+            table: LayerTable::new(m),
             roulette,
             isotropic: m.layers.iter().all(|l| l.phase.g().abs() < G_ISOTROPIC),
             pos: [zd; 3],
             u: [z; 3],
             w: zd,
             free_path: z,
-            mu_a: z,
-            inv_mu_a: z,
-            mu_s: z,
-            inv_mu_s: z,
-            g: z,
-            eta_up: S16::splat(1.0),
-            eta_down: S16::splat(1.0),
-            z_top: zd,
-            z_bot: zd,
-            top_sinusoid: no,
-            bot_sinusoid: no,
-            top_sheet: no_sheets(),
-            bot_sheet: no_sheets(),
-            top_exit: no,
-            bot_exit: no,
             search_iterations,
-            layer: [0; L],
+            layer: V16([0; L]),
             segments: V16([0; L]),
             absorbed: zd,
             absorbed_in_layer: zd,
@@ -237,7 +229,6 @@ impl<'m> Lanes<'m> {
         let mut sums = std::mem::take(&mut self.sums[j]);
         sums.reset();
         let p = Photon::launch(self.m, sums);
-        self.set_layer(j, p.layer);
         self.store(j, p);
         self.active.0[j] = u32::MAX;
     }
@@ -259,42 +250,8 @@ impl<'m> Lanes<'m> {
     /// Lane j's absorption in its layer goes to the tally.
     #[inline(always)]
     fn leave_layer(&mut self, j: usize, tally: &mut Tally) {
-        tally.absorb_in_layer(self.layer[j], self.absorbed_in_layer.0[j]);
+        tally.absorb_in_layer(self.layer.0[j] as usize, self.absorbed_in_layer.0[j]);
         self.absorbed_in_layer.0[j] = 0.0;
-    }
-
-    /// Lane j enters `layer`.
-    #[inline(always)]
-    fn set_layer(&mut self, j: usize, layer: usize) {
-        let c = self.consts[layer];
-        self.layer[j] = layer;
-        self.mu_a.0[j] = c.mu_a as f32;
-        self.inv_mu_a.0[j] = c.inv_mu_a as f32;
-        self.mu_s.0[j] = c.mu_s as f32;
-        self.inv_mu_s.0[j] = c.inv_mu_s as f32;
-        self.g.0[j] = c.g as f32;
-        self.eta_up.0[j] = c.eta_up as f32;
-        self.eta_down.0[j] = c.eta_down as f32;
-        self.z_top.0[j] = c.z_top;
-        self.z_bot.0[j] = c.z_bot;
-        let flag = |on: bool| if on { u32::MAX } else { 0 };
-        self.top_sinusoid.0[j] = flag(c.top_sinusoid);
-        self.bot_sinusoid.0[j] = flag(c.bot_sinusoid);
-        // A sheet is read only in lanes whose layer has that sinusoid, so a plane's stays unset.
-        let (h, i) = (j / W, j % W);
-        for (lane, one, on) in [(&mut self.top_sheet[h], c.top_sheet, c.top_sinusoid), (&mut self.bot_sheet[h], c.bot_sheet, c.bot_sinusoid)] {
-            if !on {
-                continue;
-            }
-            lane.z_mean.0[i] = one.z_mean;
-            lane.amplitude.0[i] = one.amplitude;
-            lane.kx.0[i] = one.kx;
-            lane.ky.0[i] = one.ky;
-            lane.phase_x.0[i] = one.phase_x;
-            lane.phase_y.0[i] = one.phase_y;
-        }
-        self.top_exit.0[j] = flag(c.top_exit);
-        self.bot_exit.0[j] = flag(c.bot_exit);
     }
 
     /// Lane j as a scalar packet (its sums moved out) and back.
@@ -303,7 +260,7 @@ impl<'m> Lanes<'m> {
             pos: self.pos.map(|v| v.0[j]),
             u: self.u.map(|v| f64::from(v.0[j])),
             w: self.w.0[j],
-            layer: self.layer[j],
+            layer: self.layer.0[j] as usize,
             free_path: f64::from(self.free_path.0[j]),
             segments: u64::from(self.segments.0[j]),
             sums: std::mem::take(&mut self.sums[j]),
@@ -319,9 +276,7 @@ impl<'m> Lanes<'m> {
         self.free_path.0[j] = p.free_path as f32;
         self.segments.0[j] = p.segments.min(u64::from(u32::MAX)) as u32;
         self.sums[j] = p.sums;
-        if p.layer != self.layer[j] {
-            self.set_layer(j, p.layer);
-        }
+        self.layer.0[j] = p.layer as u32;
     }
 
     /// One step of lane j by the scalar tracer, on the lane's own stream. Returns whether the
@@ -354,9 +309,17 @@ impl<'m> Lanes<'m> {
         if self.records_paths {
             for j in 0..L {
                 if self.active.get(j) && !o.scalar.get(j) {
-                    self.sums[j].add_path(self.layer[j], o.d.0[j]);
+                    self.sums[j].add_path(o.left.0[j] as usize, o.d.0[j]);
                 }
             }
+        }
+        // Packets that entered another layer hand over what they absorbed in the one they left.
+        let mut crossed = o.crossed;
+        while crossed != 0 {
+            let j = crossed.trailing_zeros() as usize;
+            crossed &= crossed - 1;
+            tally.absorb_in_layer(o.left.0[j] as usize, self.absorbed_in_layer.0[j]);
+            self.absorbed_in_layer.0[j] = 0.0;
         }
         let mut rare = o.rare;
         while rare != 0 {
@@ -371,31 +334,18 @@ impl<'m> Lanes<'m> {
         }
     }
 
-    /// The rare events of a lane whose step the vector part completed: a crossing (escape or a
-    /// change of layer), roulette, the segment limit. Returns whether the packet lives on.
+    /// The rare events of a lane whose step the vector part completed: an escape, roulette, the
+    /// segment limit. Returns whether the packet lives on.
     #[inline(always)]
     fn finish_rare(&mut self, j: usize, o: &Outcome, tally: &mut Tally) -> bool {
-        let layer = self.layer[j];
-        if o.transmit.get(j) {
+        if o.escapes.get(j) {
             let (x, y, w, cos_t) = (self.pos[0].0[j], self.pos[1].0[j], self.w.0[j], f64::from(o.cos_t.0[j]));
-            match (o.up.get(j), layer) {
-                (true, 0) => {
-                    tally.reflect(&mut self.sums[j], x, y, cos_t, w);
-                    return false;
-                }
-                (false, l) if l + 1 == self.m.n_layers() => {
-                    tally.transmit(&mut self.sums[j], x, y, cos_t, w);
-                    return false;
-                }
-                (true, l) => {
-                    self.leave_layer(j, tally);
-                    self.set_layer(j, l - 1)
-                }
-                (false, l) => {
-                    self.leave_layer(j, tally);
-                    self.set_layer(j, l + 1)
-                }
+            if o.up.get(j) {
+                tally.reflect(&mut self.sums[j], x, y, cos_t, w);
+            } else {
+                tally.transmit(&mut self.sums[j], x, y, cos_t, w);
             }
+            return false;
         }
         if o.dies.get(j) || o.revived.get(j) {
             self.sums[j].add_roulette(o.roulette.0[j]);
@@ -475,12 +425,15 @@ unsafe fn k_geometry<K: Kernel>(l: &Lanes, xi_path: &S16) -> Geometry {
     let fresh = -ln(c(1.0) - K::load(xi_path));
     let free_path = K::load(&l.free_path);
     let fp = K::R::select(free_path.eq(c(0.0)), fresh, free_path);
-    let to_scatter = K::R::select(K::load(&l.mu_s).eq(c(0.0)), inf, fp * K::load(&l.inv_mu_s)); // clear layer: ∞
+    let t = &l.table;
+    let to_scatter = K::R::select(K::lookup(&t.mu_s, &l.layer).eq(c(0.0)), inf, fp * K::lookup(&t.inv_mu_s, &l.layer)); // clear layer: ∞
     let (up, down) = (uz.lt(c(0.0)), c(0.0).lt(uz));
     // The plane ahead (the top one when going up), one division for both.
-    let dz = K::select_wide(up, &l.z_top, &l.z_bot) - l.pos[2];
+    let (z_top, z_bot) = (K::lookup_wide(&t.z_top, &l.layer), K::lookup_wide(&t.z_bot, &l.layer));
+    let dz = K::select_wide(up, &z_top, &z_bot) - l.pos[2];
     let to_plane = (K::narrow(&dz) / uz).max(c(0.0));
-    let (active, top_sin, bot_sin) = (K::mask(l.active), K::mask(l.top_sinusoid), K::mask(l.bot_sinusoid));
+    let active = K::mask(l.active);
+    let (top_sin, bot_sin) = (c(0.5).lt(K::lookup(&t.top_sinusoid, &l.layer)), c(0.5).lt(K::lookup(&t.bot_sinusoid, &l.layer)));
     let mut to_top = K::R::select(up & !top_sin, to_plane, inf);
     let mut to_bot = K::R::select(down & !bot_sin, to_plane, inf);
     let mut open = [M8([0; W]); 2];
@@ -493,6 +446,7 @@ unsafe fn k_geometry<K: Kernel>(l: &Lanes, xi_path: &S16) -> Geometry {
         let ts = K::widen(to_scatter);
         let (searching, tops, bots) = (K::halves(sinusoids), K::halves(active & top_sin), K::halves(active & bot_sin));
         let u = [K::widen(K::load(&l.u[0])), K::widen(K::load(&l.u[1])), K::widen(uz)];
+        let (top_sheet, bot_sheet) = (lookup_sheets::<K>(t, &l.layer), lookup_sheets::<K>(t, &l.layer.wrapping_add(V16([1; L]))));
         for h in 0..2 {
             if !F8::any(searching[h]) {
                 continue;
@@ -503,16 +457,16 @@ unsafe fn k_geometry<K: Kernel>(l: &Lanes, xi_path: &S16) -> Geometry {
             // Below the top surface (σ = −1), above the bottom one (σ = +1).
             if F8::any(on_top & on_bot) {
                 // Some layer between two sinusoids: the top one first, then the bottom one up to it.
-                let t = K::first_crossing(&l.top_sheet[h], p, u, F8::splat(-1.0), ts, on_top, l.search_iterations);
-                top = F8::select(t.hit, t.t, top);
-                let b = K::first_crossing(&l.bot_sheet[h], p, u, F8::splat(1.0), ts.min(top), on_bot, l.search_iterations);
+                let a = K::first_crossing(&top_sheet[h], p, u, F8::splat(-1.0), ts, on_top, l.search_iterations);
+                top = F8::select(a.hit, a.t, top);
+                let b = K::first_crossing(&bot_sheet[h], p, u, F8::splat(1.0), ts.min(top), on_bot, l.search_iterations);
                 bot = F8::select(b.hit, b.t, bot);
-                open[h] = t.unresolved | b.unresolved;
-                (trig_top[h], trig_bot[h]) = (t.trig, b.trig);
+                open[h] = a.unresolved | b.unresolved;
+                (trig_top[h], trig_bot[h]) = (a.trig, b.trig);
             } else {
                 // At most one sinusoid per lane: one search of each lane's own, up to the plane on
                 // the other side (or the scattering site), so lanes above and below it search together.
-                let s = pick_sheet(on_top, &l.top_sheet[h], &l.bot_sheet[h]);
+                let s = pick_sheet(on_top, &top_sheet[h], &bot_sheet[h]);
                 let sigma = F8::select(on_top, F8::splat(-1.0), F8::splat(1.0));
                 let found = K::first_crossing(&s, p, u, sigma, ts.min(top.min(bot)), searching[h], l.search_iterations);
                 top = F8::select(found.hit & on_top, found.t, top);
@@ -543,7 +497,7 @@ unsafe fn k_geometry<K: Kernel>(l: &Lanes, xi_path: &S16) -> Geometry {
         }
     }
     let scalar = K::join(open[0], open[1]) | d.eq(inf);
-    let plane = K::select_wide(hit_top, &l.z_top, &l.z_bot);
+    let plane = K::select_wide(hit_top, &z_top, &z_bot);
     Geometry {
         fp: K::store(fp),
         d: K::store(d),
@@ -574,14 +528,14 @@ fn pick_sheet(first: M8, a: &Sheet<F8>, b: &Sheet<F8>) -> Sheet<F8> {
 /// Absorption along the segment and its deposit site by inversion (see photon.rs, rng.rs).
 #[inline(always)]
 unsafe fn k_absorb<K: Kernel>(l: &Lanes, d: &S16, xi_site: &S16) -> Absorption {
-    let (mu_a, d) = (K::load(&l.mu_a), K::load(d));
+    let (mu_a, d) = (K::lookup(&l.table.mu_a, &l.layer), K::load(d));
     let one_minus_att = one_minus_exp_neg(mu_a * d);
     // t = −ln(1 − ξ(1 − e^(−μa d)))/μa; when every lane's argument is near 1 (short or weakly
     // absorbing segments, the common case) the cheaper near-zero form serves all lanes.
     let y = -K::load(xi_site) * one_minus_att;
     let near = K::R::splat(LN_1P_NEAR_ZERO_MIN).le(y);
     let ln_arg = if K::R::all(near) { ln_1p_near_zero(y) } else { ln_1p(y) };
-    let t = (-ln_arg * K::load(&l.inv_mu_a)).min(d); // μa = 0: y = 0 and t = 0
+    let t = (-ln_arg * K::lookup(&l.table.inv_mu_a, &l.layer)).min(d); // μa = 0: y = 0 and t = 0
     let dw = l.w * K::widen(one_minus_att);
     let site = [0, 1, 2].map(|k| l.pos[k] + K::widen(K::load(&l.u[k]) * t));
     Absorption { dw, site, w: l.w - dw }
@@ -593,7 +547,7 @@ unsafe fn k_absorb<K: Kernel>(l: &Lanes, d: &S16, xi_site: &S16) -> Absorption {
 #[inline(always)]
 unsafe fn k_spin<K: Kernel>(l: &Lanes, xi_cos: &S16, xi_azimuth: &S16) -> [S16; 3] {
     let c = K::R::splat;
-    let (g, xi_cos, [ux, uy, uz]) = (K::load(&l.g), K::load(xi_cos), [K::load(&l.u[0]), K::load(&l.u[1]), K::load(&l.u[2])]);
+    let (g, xi_cos, [ux, uy, uz]) = (K::lookup(&l.table.g, &l.layer), K::load(xi_cos), [K::load(&l.u[0]), K::load(&l.u[1]), K::load(&l.u[2])]);
     let iso = g.abs().lt(c(G_ISOTROPIC));
     let tmp = (c(1.0) - g * g) / (c(1.0) - g + c(2.0) * g * xi_cos);
     let cos_hg = ((c(1.0) + g * g - tmp * tmp) / (c(2.0) * g)).max(c(-1.0)).min(c(1.0));
@@ -643,11 +597,12 @@ unsafe fn k_boundary<K: Kernel>(l: &Lanes, g: &Geometry, spun: &[S16; 3], xi_fre
     if K::R::any(sinusoid) {
         // The local normal from the search's sines and cosines, per half in double precision.
         let (on, up) = (K::halves(sinusoid), K::halves(K::mask(g.up)));
+        let (top_sheet, bot_sheet) = (lookup_sheets::<K>(&l.table, &l.layer), lookup_sheets::<K>(&l.table, &l.layer.wrapping_add(V16([1; L]))));
         let uw = u.map(|v| K::widen(v));
         let (mut ns, mut cs) = ([D16::splat(0.0); 3], D16::splat(0.0));
         for h in 0..2 {
             if F8::any(on[h]) {
-                let sheet = pick_sheet(up[h], &l.top_sheet[h], &l.bot_sheet[h]);
+                let sheet = pick_sheet(up[h], &top_sheet[h], &bot_sheet[h]);
                 let (nh, ch) = sheet.normal_from_trig(g.trig[h], [uw[0].half(h), uw[1].half(h), uw[2].half(h)]);
                 for k in 0..3 {
                     ns[k].set_half(h, nh[k]);
@@ -660,7 +615,7 @@ unsafe fn k_boundary<K: Kernel>(l: &Lanes, g: &Geometry, spun: &[S16; 3], xi_fre
         }
         cos_i = K::R::select(sinusoid, K::narrow(&cs), cos_i);
     }
-    let eta = K::R::select(K::mask(g.up), K::load(&l.eta_up), K::load(&l.eta_down));
+    let eta = K::R::select(K::mask(g.up), K::lookup(&l.table.eta_up, &l.layer), K::lookup(&l.table.eta_down, &l.layer));
     let (r, cos_t) = reflectance_cos(eta, cos_i);
     let reflect = K::load(xi_fresnel).lt(r);
     let mut turned = *spun;
@@ -684,7 +639,8 @@ unsafe fn k_commit<K: Kernel>(l: &mut Lanes, g: &Geometry, a: &Absorption, t: &T
     let Roulette { weight_threshold, chance } = l.roulette;
     let w = a.w;
     let (transmit, up, hit, scalar) = (K::mask(t.transmit), K::mask(g.up), K::mask(g.hit), K::mask(g.scalar));
-    let (active, top_exit, bot_exit) = (K::mask(l.active), K::mask(l.top_exit), K::mask(l.bot_exit));
+    let active = K::mask(l.active);
+    let (top_exit, bot_exit) = (K::mask(l.layer.eq(V16([0; L]))), K::mask(l.layer.eq(V16([l.table.n as u32 - 1; L]))));
     // A packet leaving the tissue is tallied with its weight; the others play roulette.
     let escapes = transmit & ((up & top_exit) | (!up & bot_exit));
     let zero = D16::splat(0.0);
@@ -709,7 +665,7 @@ unsafe fn k_commit<K: Kernel>(l: &mut Lanes, g: &Geometry, a: &Absorption, t: &T
     commit!(0 1 2);
     l.w = K::select_wide(scalar, &l.w, &w);
     let (fp, d) = (K::load(&g.fp), K::load(&g.d));
-    let carried = (fp - d * K::load(&l.mu_s)).max(c(0.0));
+    let carried = (fp - d * K::lookup(&l.table.mu_s, &l.layer)).max(c(0.0));
     l.free_path = K::store(K::R::select(scalar, fp, K::R::select(hit, carried, c(0.0))));
     let live = active & !scalar;
     let absorbed = K::select_wide(live, &a.dw, &zero);
@@ -717,8 +673,13 @@ unsafe fn k_commit<K: Kernel>(l: &mut Lanes, g: &Geometry, a: &Absorption, t: &T
     l.absorbed_in_layer = l.absorbed_in_layer + absorbed;
     l.segments = l.segments.wrapping_add(V16(K::flags(live).0.map(|m| m & 1)));
     let over = K::mask(V16([MAX_SEGMENTS as u32; L]).lt(l.segments));
-    let rare = (live & (transmit | low | over)) | (active & scalar);
-    let deposit = live & c(0.0).lt(K::load(&l.mu_a));
+    let rare = (live & (escapes | low | over)) | (active & scalar);
+    let deposit = live & c(0.0).lt(K::lookup(&l.table.mu_a, &l.layer));
+    // A packet transmitted into the next layer moves there (up: one layer less).
+    let crossing = live & transmit & !escapes;
+    let left = l.layer;
+    let (minus_one, plus_one) = (K::flags(crossing & up), V16(K::flags(crossing & !up).0.map(|m| m & 1)));
+    l.layer = l.layer.wrapping_add(V16(minus_one.0)).wrapping_add(plus_one);
     Outcome {
         d: g.d_wide,
         cos_t: t.cos_t,
@@ -727,7 +688,9 @@ unsafe fn k_commit<K: Kernel>(l: &mut Lanes, g: &Geometry, a: &Absorption, t: &T
         roulette,
         up: g.up,
         scalar: g.scalar,
-        transmit: t.transmit,
+        escapes: K::flags(escapes),
+        crossed: K::bits(crossing),
+        left,
         dies: K::flags(low & !survives),
         revived: K::flags(low & survives),
         deposit: K::bits(deposit),
@@ -781,6 +744,9 @@ trait Kernel {
     unsafe fn flags(m: <Self::R as Real>::Mask) -> N16;
     /// The flags as the low 16 bits of an integer (lane i is bit i).
     unsafe fn bits(m: <Self::R as Real>::Mask) -> u32;
+    /// Per lane, entry `index` of `table` (at least `L` entries; indices in range).
+    unsafe fn lookup(table: &[f32], index: &V16) -> Self::R;
+    unsafe fn lookup_wide(table: &[f64], index: &V16) -> D16;
     /// Lanes widened to f64 (exactly), and f64 lanes rounded to f32.
     unsafe fn widen(x: Self::R) -> D16;
     unsafe fn narrow(x: &D16) -> Self::R;
@@ -817,6 +783,14 @@ impl Kernel for ArrayKernel {
     #[inline(always)]
     unsafe fn bits(m: N16) -> u32 {
         m.bits()
+    }
+    #[inline(always)]
+    unsafe fn lookup(table: &[f32], index: &V16) -> S16 {
+        S16(index.0.map(|i| table[i as usize]))
+    }
+    #[inline(always)]
+    unsafe fn lookup_wide(table: &[f64], index: &V16) -> D16 {
+        D16(index.0.map(|i| table[i as usize]))
     }
     #[inline(always)]
     unsafe fn widen(x: S16) -> D16 {
@@ -876,6 +850,21 @@ impl Kernel for RegisterKernel {
     #[inline(always)]
     unsafe fn bits(m: ZMask16) -> u32 {
         m.bits()
+    }
+    #[inline(always)]
+    unsafe fn lookup(table: &[f32], index: &V16) -> Z16 {
+        // Sixteen entries: one permutation; more: element by element.
+        match <&[f32; L]>::try_from(table) {
+            Ok(t) => Z16::permute(t, index),
+            Err(_) => unsafe { Z16::load(&ArrayKernel::lookup(table, index)) },
+        }
+    }
+    #[inline(always)]
+    unsafe fn lookup_wide(table: &[f64], index: &V16) -> D16 {
+        match <&[f64; L]>::try_from(table) {
+            Ok(t) => Z8::permute(t, index),
+            Err(_) => unsafe { ArrayKernel::lookup_wide(table, index) },
+        }
     }
     #[inline(always)]
     unsafe fn widen(x: Z16) -> D16 {

@@ -114,6 +114,11 @@ impl V16 {
     pub fn lt(self, o: V16) -> N16 {
         compare32!(self, o, <)
     }
+
+    #[inline(always)]
+    pub fn eq(self, o: V16) -> N16 {
+        compare32!(self, o, ==)
+    }
 }
 
 impl N16 {

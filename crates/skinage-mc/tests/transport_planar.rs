@@ -25,6 +25,22 @@ fn van_de_hulst_slab() {
 }
 
 #[test]
+fn van_de_hulst_slab_split_into_twenty_layers() {
+    // The same slab as twenty matched 0.01 mm layers, with a corrugated interface between two of
+    // them (no effect between identical media): more layers than the lanes' look-up tables hold
+    // by permutation, so their element-by-element path is the one tested. Same published values.
+    let layers = vec![layer(1.0, 1.0, 9.0, 0.75, 0.01); 20];
+    let mut interfaces = vec![skinage_mc::Interface::Planar; 19];
+    interfaces[17] = sinusoid(0.004, 0.05, 0.3, 1.1);
+    let s = skinage_mc::Stack::new(layers, 1.0, 1.0, interfaces).unwrap();
+    let r = run(&s, &config(100_000, 1)).unwrap();
+    assert_within("Rd", r.r_diffuse, r.r_diffuse_stderr, 0.09739, 0.0, 4.0);
+    assert_within("Tt", r.t_total, r.t_total_stderr, 0.66096, 0.0, 4.0);
+    assert!((r.a_layer.iter().sum::<f64>() - r.a_total).abs() < 1e-12);
+    assert_energy_exact(&r);
+}
+
+#[test]
 fn giovanelli_semi_infinite() {
     // [Gio55 via WJ92 ch. 6] semi-infinite, n 1.5, mua 10, mus 90 cm^-1, g 0: TOTAL R = 0.2600
     // (specular 0.04 included, SCIENCE.md §9).
