@@ -376,9 +376,9 @@ struct Geometry {
     up: N16,
     sinusoid: N16,
     scalar: N16,
-    /// Where a sinusoid is hit: (sin P, cos P, sin Q, cos Q) of its phases there (interface.rs),
-    /// per half of the lanes.
-    trig: [[F8; 4]; 2],
+    /// Where a sinusoid is hit (in any lane): the unit normal there oriented along the travel and
+    /// the cosine of incidence (interface.rs).
+    normal: Option<([S16; 3], S16)>,
 }
 
 /// Absorption along the segment: the weight lost, its deposit site and the weight left.
@@ -434,15 +434,22 @@ unsafe fn k_geometry<K: Kernel>(l: &Lanes, xi_path: &S16) -> Geometry {
     let to_plane = (K::narrow(&dz) / uz).max(c(0.0));
     let active = K::mask(l.active);
     let (top_sin, bot_sin) = (c(0.5).lt(K::lookup(&t.top_sinusoid, &l.layer)), c(0.5).lt(K::lookup(&t.bot_sinusoid, &l.layer)));
-    let mut to_top = K::R::select(up & !top_sin, to_plane, inf);
-    let mut to_bot = K::R::select(down & !bot_sin, to_plane, inf);
-    let mut open = [M8([0; W]); 2];
+    let to_top = K::R::select(up & !top_sin, to_plane, inf);
+    let to_bot = K::R::select(down & !bot_sin, to_plane, inf);
     let sinusoids = active & (top_sin | bot_sin);
-    let searched = K::R::any(sinusoids);
-    let mut exact = [D16::splat(0.0); 2];
-    let (mut trig_top, mut trig_bot) = ([[F8::splat(0.0); 4]; 2], [[F8::splat(0.0); 4]; 2]);
-    if searched {
-        exact = [K::widen(to_top), K::widen(to_bot)];
+    // The nearest event: the top surface (ties with the bottom one go up), the bottom one, or the
+    // scattering site; and whether the surface hit is a sinusoid.
+    let nearest = |to_top: K::R, to_bot: K::R| {
+        let hit_top = to_top.lt(to_scatter) & to_top.le(to_bot);
+        let hit_bot = to_bot.lt(to_scatter) & to_bot.lt(to_top);
+        let d = K::R::select(hit_top, to_top, K::R::select(hit_bot, to_bot, to_scatter));
+        (hit_top, hit_bot, d, (hit_top & top_sin) | (hit_bot & bot_sin))
+    };
+    let (hit_top, hit_bot, d, sinusoid, d_wide, normal, open);
+    if K::R::any(sinusoids) {
+        let mut exact = [K::widen(to_top), K::widen(to_bot)];
+        let (mut trig_top, mut trig_bot) = ([[F8::splat(0.0); 4]; 2], [[F8::splat(0.0); 4]; 2]);
+        let mut unsettled = [M8([0; W]); 2];
         let ts = K::widen(to_scatter);
         let (searching, tops, bots) = (K::halves(sinusoids), K::halves(active & top_sin), K::halves(active & bot_sin));
         let u = [K::widen(K::load(&l.u[0])), K::widen(K::load(&l.u[1])), K::widen(uz)];
@@ -461,7 +468,7 @@ unsafe fn k_geometry<K: Kernel>(l: &Lanes, xi_path: &S16) -> Geometry {
                 top = F8::select(a.hit, a.t, top);
                 let b = K::first_crossing(&bot_sheet[h], p, u, F8::splat(1.0), ts.min(top), on_bot, l.search_iterations);
                 bot = F8::select(b.hit, b.t, bot);
-                open[h] = a.unresolved | b.unresolved;
+                unsettled[h] = a.unresolved | b.unresolved;
                 (trig_top[h], trig_bot[h]) = (a.trig, b.trig);
             } else {
                 // At most one sinusoid per lane: one search of each lane's own, up to the plane on
@@ -471,32 +478,40 @@ unsafe fn k_geometry<K: Kernel>(l: &Lanes, xi_path: &S16) -> Geometry {
                 let found = K::first_crossing(&s, p, u, sigma, ts.min(top.min(bot)), searching[h], l.search_iterations);
                 top = F8::select(found.hit & on_top, found.t, top);
                 bot = F8::select(found.hit & !on_top, found.t, bot);
-                open[h] = found.unresolved;
+                unsettled[h] = found.unresolved;
                 (trig_top[h], trig_bot[h]) = (found.trig, found.trig);
             }
             exact[0].set_half(h, top);
             exact[1].set_half(h, bot);
         }
-        to_top = K::narrow(&exact[0]);
-        to_bot = K::narrow(&exact[1]);
-    }
-    let hit_top = to_top.lt(to_scatter) & to_top.le(to_bot);
-    let hit_bot = to_bot.lt(to_scatter) & to_bot.lt(to_top);
-    let d = K::R::select(hit_top, to_top, K::R::select(hit_bot, to_bot, to_scatter));
-    let sinusoid = (hit_top & top_sin) | (hit_bot & bot_sin);
-    // The move in double precision: a sinusoid's crossing exactly as searched.
-    let mut d_wide = K::widen(d);
-    let mut trig = [[F8::splat(0.0); 4]; 2];
-    if searched {
-        let (ht, hb) = (K::halves(hit_top), K::halves(hit_bot));
+        (hit_top, hit_bot, d, sinusoid) = nearest(K::narrow(&exact[0]), K::narrow(&exact[1]));
+        // The move in double precision: a sinusoid's crossing exactly as searched; and the local
+        // normal there from the search's sines and cosines (double precision, per half).
+        let (ht, hb, on) = (K::halves(hit_top), K::halves(hit_bot), K::halves(sinusoid));
+        let mut wide = K::widen(d);
+        let (mut ns, mut cs) = ([D16::splat(0.0); 3], D16::splat(0.0));
         for h in 0..2 {
-            d_wide.set_half(h, F8::select(ht[h], exact[0].half(h), F8::select(hb[h], exact[1].half(h), d_wide.half(h))));
-            for k in 0..4 {
-                trig[h][k] = F8::select(ht[h], trig_top[h][k], trig_bot[h][k]);
+            wide.set_half(h, F8::select(ht[h], exact[0].half(h), F8::select(hb[h], exact[1].half(h), wide.half(h))));
+            if F8::any(on[h]) {
+                let trig = [0, 1, 2, 3].map(|k| F8::select(ht[h], trig_top[h][k], trig_bot[h][k]));
+                let sheet = pick_sheet(ht[h], &top_sheet[h], &bot_sheet[h]);
+                let (nh, ch) = sheet.normal_from_trig(trig, [u[0].half(h), u[1].half(h), u[2].half(h)]);
+                for k in 0..3 {
+                    ns[k].set_half(h, nh[k]);
+                }
+                cs.set_half(h, ch);
             }
         }
+        d_wide = wide;
+        normal = K::R::any(sinusoid).then(|| ([K::store(K::narrow(&ns[0])), K::store(K::narrow(&ns[1])), K::store(K::narrow(&ns[2]))], K::store(K::narrow(&cs))));
+        open = K::join(unsettled[0], unsettled[1]);
+    } else {
+        (hit_top, hit_bot, d, sinusoid) = nearest(to_top, to_bot);
+        d_wide = K::widen(d);
+        normal = None;
+        open = K::R::splat(1.0).lt(K::R::splat(0.0)); // no lane
     }
-    let scalar = K::join(open[0], open[1]) | d.eq(inf);
+    let scalar = open | d.eq(inf);
     let plane = K::select_wide(hit_top, &z_top, &z_bot);
     Geometry {
         fp: K::store(fp),
@@ -507,7 +522,7 @@ unsafe fn k_geometry<K: Kernel>(l: &Lanes, xi_path: &S16) -> Geometry {
         up: K::flags(hit_top),
         sinusoid: K::flags(sinusoid),
         scalar: K::flags(scalar),
-        trig,
+        normal,
     }
 }
 
@@ -593,27 +608,12 @@ unsafe fn k_boundary<K: Kernel>(l: &Lanes, g: &Geometry, spun: &[S16; 3], xi_fre
     let u = [K::load(&l.u[0]), K::load(&l.u[1]), K::load(&l.u[2])];
     let mut n = [c(0.0), c(0.0), K::R::select(u[2].lt(c(0.0)), c(-1.0), c(1.0))];
     let mut cos_i = u[2].abs();
-    let sinusoid = K::mask(g.sinusoid);
-    if K::R::any(sinusoid) {
-        // The local normal from the search's sines and cosines, per half in double precision.
-        let (on, up) = (K::halves(sinusoid), K::halves(K::mask(g.up)));
-        let (top_sheet, bot_sheet) = (lookup_sheets::<K>(&l.table, &l.layer), lookup_sheets::<K>(&l.table, &l.layer.wrapping_add(V16([1; L]))));
-        let uw = u.map(|v| K::widen(v));
-        let (mut ns, mut cs) = ([D16::splat(0.0); 3], D16::splat(0.0));
-        for h in 0..2 {
-            if F8::any(on[h]) {
-                let sheet = pick_sheet(up[h], &top_sheet[h], &bot_sheet[h]);
-                let (nh, ch) = sheet.normal_from_trig(g.trig[h], [uw[0].half(h), uw[1].half(h), uw[2].half(h)]);
-                for k in 0..3 {
-                    ns[k].set_half(h, nh[k]);
-                }
-                cs.set_half(h, ch);
-            }
-        }
+    if let Some((ns, cs)) = &g.normal {
+        let sinusoid = K::mask(g.sinusoid);
         for k in 0..3 {
-            n[k] = K::R::select(sinusoid, K::narrow(&ns[k]), n[k]);
+            n[k] = K::R::select(sinusoid, K::load(&ns[k]), n[k]);
         }
-        cos_i = K::R::select(sinusoid, K::narrow(&cs), cos_i);
+        cos_i = K::R::select(sinusoid, K::load(cs), cos_i);
     }
     let eta = K::R::select(K::mask(g.up), K::lookup(&l.table.eta_up, &l.layer), K::lookup(&l.table.eta_down, &l.layer));
     let (r, cos_t) = reflectance_cos(eta, cos_i);

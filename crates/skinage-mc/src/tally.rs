@@ -266,6 +266,9 @@ impl Tally {
     /// ⌊α/da⌋ clamped to the last bin, α = acos(cos_exit) in [0, π/2] [WJZ95, RecordR()].
     #[inline]
     fn angle_bin(&self, cos_exit: f64) -> usize {
+        if self.grid.na == 1 {
+            return 0; // one bin: no angle to compute
+        }
         ((cos_exit.clamp(0.0, 1.0).acos() * self.inv_da) as usize).min(self.grid.na - 1)
     }
 
