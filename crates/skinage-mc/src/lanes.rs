@@ -77,6 +77,8 @@ struct LayerTable {
     /// The surfaces as sheets (a plane as a sheet of zero amplitude, never searched): surface l is
     /// the top of layer l and the bottom of layer l − 1.
     sheet: Sheet<Vec<f64>>,
+    /// The only sinusoid, when there is one (then every lane that searches searches it).
+    sole_sinusoid: Option<Sheet<f64>>,
 }
 
 impl LayerTable {
@@ -88,6 +90,7 @@ impl LayerTable {
         let sinusoid = |s: usize| if matches!(m.surfaces[s], Surface::Sinusoid { .. }) { 1.0 } else { 0.0 };
         let sheets: Vec<Sheet<f64>> = m.surfaces.iter().map(sheet).collect();
         let field = |f: fn(&Sheet<f64>) -> f64| padded(sheets.iter().map(f).collect::<Vec<f64>>());
+        let sinusoids: Vec<Sheet<f64>> = m.surfaces.iter().filter(|s| matches!(s, Surface::Sinusoid { .. })).map(sheet).collect();
         LayerTable {
             n,
             mu_a: pad(per_layer(&|l| layer(l).mu_a)),
@@ -109,6 +112,7 @@ impl LayerTable {
                 phase_x: field(|s| s.phase_x),
                 phase_y: field(|s| s.phase_y),
             },
+            sole_sinusoid: if sinusoids.len() == 1 { Some(sinusoids[0]) } else { None },
         }
     }
 }
@@ -129,9 +133,14 @@ fn sheet(s: &Surface) -> Sheet<f64> {
     }
 }
 
-/// Per half of the lanes, the sheets of surfaces `surface` (one index per lane).
+/// Per half of the lanes, the sheets of surfaces `surface` (one index per lane; read only where
+/// that surface is a sinusoid).
 #[inline(always)]
 unsafe fn lookup_sheets<K: Kernel>(t: &LayerTable, surface: &V16) -> [Sheet<F8>; 2] {
+    if let Some(s) = t.sole_sinusoid {
+        let c = F8::splat;
+        return [Sheet { z_mean: c(s.z_mean), amplitude: c(s.amplitude), kx: c(s.kx), ky: c(s.ky), phase_x: c(s.phase_x), phase_y: c(s.phase_y) }; 2];
+    }
     let f = |v: &[f64]| unsafe { K::lookup_wide(v, surface) };
     let (z, a, kx, ky, px, py) = (f(&t.sheet.z_mean), f(&t.sheet.amplitude), f(&t.sheet.kx), f(&t.sheet.ky), f(&t.sheet.phase_x), f(&t.sheet.phase_y));
     [0, 1].map(|h| Sheet { z_mean: z.half(h), amplitude: a.half(h), kx: kx.half(h), ky: ky.half(h), phase_x: px.half(h), phase_y: py.half(h) })
