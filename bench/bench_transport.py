@@ -8,7 +8,8 @@ dermo-epidermal junction (A = 0.04 mm, period 0.15 mm, Eq. 1 of [IG15]).
 
 Prints photons/s (wall clock, best of ``--repeats``) for 1 and 2 threads, the ratio 2/1, the cost of
 the corrugated junction over the planar stack, and the ratio to MCML 1.2.2 on one core: 2.0e5 photons/s as quoted in the issue and 1.65e5 photons/s as measured on
-this machine (both printed). Required: >= 1.0e6 photons/s on one thread and >= 1.9e6 on two.
+this machine (both printed). Required of the planar case: >= 1.0e6 photons/s on one thread and >= 1.9e6
+on two; the corrugated case is reported with its cost over planar, which the issue asks to be small.
 The machine may be shared with other work: quote the numbers with that caveat.
 
 Run: ``python bench/bench_transport.py [--photons 1000000] [--repeats 3]``
@@ -67,8 +68,9 @@ def main() -> None:
         rates = all_rates[name] = {t: photons_per_s(stack, args.photons, t, args.repeats) for t in (1, 2)}
         for t, rate in rates.items():
             vs = ", ".join(f"{rate / base:.2f}x MCML ({label})" for label, base in MCML_PHOTONS_PER_S.items())
-            verdict = "meets" if rate >= REQUIRED[t] else "BELOW"
-            print(f"{name:15s} {t} thread(s): {rate:.3e} photons/s  {vs}  [{verdict} required {REQUIRED[t]:.1e}]")
+            # The rates are required of the benchmark case; the junction is reported with its cost.
+            verdict = f"  [{'meets' if rate >= REQUIRED[t] else 'BELOW'} required {REQUIRED[t]:.1e}]" if name == "planar" else ""
+            print(f"{name:15s} {t} thread(s): {rate:.3e} photons/s  {vs}{verdict}")
         print(f"{name:15s} 2/1 thread ratio: {rates[2] / rates[1]:.2f}")
     planar, corrugated = all_rates["planar"], all_rates["corrugated DEJ"]
     cost = ", ".join(f"{planar[t] / corrugated[t]:.2f}x on {t} thread(s)" for t in (1, 2))

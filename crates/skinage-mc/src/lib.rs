@@ -7,7 +7,7 @@
 //!
 //! Pipeline: a validated [`Stack`] is prepared as a `medium::Medium` (optics per layer, surfaces,
 //! specular reflectance); [`run`] or an [`Accumulator`] traces fixed-size photon batches in
-//! parallel (run.rs), each through eight vectorised photon lanes (lanes.rs; the interface root
+//! parallel (run.rs), each through sixteen vectorised photon lanes (lanes.rs; the interface root
 //! search of interface.rs runs in them, on AVX-512 registers where the processor has them,
 //! avx512.rs) that hand the rare unsettled step to the scalar tracer (photon.rs); a batch's raw sums
 //! (tally.rs) are folded in batch order and scaled to a [`RunResult`]. Absorption is applied

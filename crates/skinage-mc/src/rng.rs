@@ -6,7 +6,7 @@
 //!
 //! Stream contract: stream `n` of a run with seed `s` starts from the state given by four outputs
 //! of SplitMix64 seeded with s ⊕ (n · 0x9E3779B97F4A7C15) (a bijection of n for a given s), as
-//! [BV21] recommends for seeding. Lane j of photon batch k uses stream k·LANES + j (run.rs), so its
+//! [BV21] recommends for seeding. Lane j of photon batch k uses stream k·16 + j (lanes.rs), so its
 //! numbers depend only on (s, k, j), never on the thread that traces it. The generator step is
 //! written once ([`next`]) and used both for one lane and, in loops, for all lanes at once.
 
@@ -21,7 +21,8 @@ use crate::simd::{Real, U8};
 /// Odd constant (2^64/φ) that spreads stream numbers over the SplitMix64 seed space [BV21].
 const STREAM_STRIDE: u64 = 0x9e37_79b9_7f4a_7c15;
 
-/// A generator word: one `u64` (one lane) or a `U8` (eight lanes, one stream each).
+/// A generator word: one `u64` (one lane) or a `U8` (eight lanes, one stream each; the tracer's
+/// sixteen lanes use two).
 pub trait Word: Copy + BitXor<Output = Self> + Shl<u32, Output = Self> {
     fn wrapping_add(self, o: Self) -> Self;
     fn rotate_left(self, k: u32) -> Self;

@@ -98,7 +98,7 @@ impl Accumulator {
     }
 
     /// Traces batch `k` through the photon lanes (lanes.rs): lane j of the batch draws from
-    /// stream (seed, k·W + j), so the batch's result depends on (seed, k) only.
+    /// stream (seed, k·L + j), L = 16, so the batch's result depends on (seed, k) only.
     fn trace_batch(&self, k: u64) -> Tally {
         let cfg = &self.cfg;
         let photons = BATCH_PHOTONS.min(cfg.photons - k * BATCH_PHOTONS);
