@@ -8,8 +8,9 @@
 //! the last one was used up), the distances to the two surfaces of the lane's layer (a plane by
 //! MCML's formula, a sinusoid by the joint root search of interface.rs), the absorption along the
 //! segment (weight, deposit site), the move, the new direction after scattering, and the Fresnel
-//! choice with the local normal. The physics is that of photon.rs; only rare events (a change of
-//! layer, an escape, the end of a packet) are then handled lane by lane. A step whose interface
+//! choice with the local normal; a packet transmitted into the next layer takes that layer's index
+//! (every coefficient is read per step from tables by layer). The physics is that of photon.rs; only
+//! rare events (an escape, roulette, the end of a packet) are then handled lane by lane. A step whose interface
 //! search does not settle within a few iterations (a near-tangent ray), or that has no end, is
 //! traced by the scalar [`crate::photon::step`] instead, on the same random stream.
 //!
@@ -304,7 +305,7 @@ impl<'m> Lanes<'m> {
     }
 
     /// The absorbed weight of every lane that deposited some, into the depth bins (the sums per
-    /// layer are handed over by [`Lanes::leave_layer`]).
+    /// layer are handed over when a packet leaves a layer).
     #[inline(always)]
     fn deposit(&self, o: &Outcome, tally: &mut Tally) {
         tally.deposit_lanes(o.deposit, &o.dw.0, [&o.site[0].0, &o.site[1].0, &o.site[2].0]);
