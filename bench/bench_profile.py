@@ -2,12 +2,14 @@
 Benchmark (issue 4): a full spectral profile, 31 wavelengths x 1e5 photons, one subject, 2 threads.
 
 Required <= 4 s wall time, aim <= 1 s. MCML baselines on one core for the same photons: the issue's
-2.0e5 photons/s (about 16 s) and 1.65e5 photons/s measured on this machine with MCML 1.2.2 on the
-issue's 5-layer case (about 19 s); both ratios are printed. Prints the wall time of the whole pipeline
-(model, 31 engine runs, colour, both fits; no files written) and of the fits alone, best and median of
-``--repeats`` runs. The machine may be shared: quote the numbers with that caveat.
+2.0e5 photons/s (about 16 s, so the requirement is 4x MCML) and MCML 1.2.2 as measured on the issue-3
+5-layer case (the machines and rates are in bench_transport.py, or give this machine's with
+``--mcml-photons-per-s``); each ratio is printed. On a machine slower or faster than the issue's the ratio
+to MCML measured there is the fair reading. Prints the wall time of the whole pipeline (model, 31 engine
+runs, colour, both fits; no files written) and of the fits alone, best and median of ``--repeats`` runs.
+The machine may be shared: quote the numbers with that caveat.
 
-Run: ``python bench/bench_profile.py [--photons 100000] [--threads 2] [--repeats 3]``
+Run: ``python bench/bench_profile.py [--photons 100000] [--threads 2] [--repeats 3] [--mcml-photons-per-s RATE]``
 """
 
 from __future__ import annotations
@@ -16,11 +18,11 @@ import argparse
 import statistics
 import time
 
+from bench_transport import MCML_MEASURED, MCML_QUOTED  # bench/ is on the path when run as a script
 from skinage.pipeline import profile
 from skinage.profiles import fit_burley, fit_six_gaussians
 from skinage.subject import Subject
 
-MCML_PHOTONS_PER_S = {"quoted in issue 4": 2.0e5, "measured, MCML 1.2.2": 1.65e5}  # one core, 5-layer case
 REQUIRED_S, AIM_S = 4.0, 1.0  # issue 4, "Speed"
 N_WAVELENGTHS = 31  # 400:700:10
 
@@ -30,6 +32,8 @@ def main() -> None:
     parser.add_argument("--photons", type=int, default=100_000)
     parser.add_argument("--threads", type=int, default=2)
     parser.add_argument("--repeats", type=int, default=3)
+    parser.add_argument("--mcml-photons-per-s", type=float, default=None,
+                        help="MCML 1.2.2's rate on one core of this machine (default: the stored measurements)")
     args = parser.parse_args()
 
     subject = Subject()  # SCIENCE.md section 9b default: 30-year-old female forearm, type II
@@ -48,7 +52,12 @@ def main() -> None:
     print(f"{N_WAVELENGTHS} wavelengths x {args.photons:.0e} photons, {args.threads} threads, {args.repeats} runs")
     print(f"pipeline wall time: best {best:.2f} s, median {median:.2f} s (of which fits {min(fits):.2f} s)")
     print(f"photons/s through the pipeline: {N_WAVELENGTHS * args.photons / best:.3g}")
-    for name, rate in MCML_PHOTONS_PER_S.items():
+    baselines = {"quoted in issue 4": MCML_QUOTED}
+    if args.mcml_photons_per_s is not None:
+        baselines["measured on this machine"] = args.mcml_photons_per_s
+    else:
+        baselines.update({f"measured on {machine}": rate for machine, rate in MCML_MEASURED.items()})
+    for name, rate in baselines.items():
         mcml_s = N_WAVELENGTHS * args.photons / rate
         print(f"vs MCML on one core ({name}, {rate:.3g}/s, ~{mcml_s:.1f} s): {mcml_s / best:.1f}x faster")
     print(f"required <= {REQUIRED_S:g} s: {'PASS' if best <= REQUIRED_S else 'FAIL'}; aim <= {AIM_S:g} s: "
