@@ -18,7 +18,7 @@ import argparse
 import statistics
 import time
 
-from bench_transport import MCML_MEASURED, MCML_QUOTED  # bench/ is on the path when run as a script
+from bench_transport import MCML_MEASURED, MCML_QUOTED, mcml_rate  # bench/ is on the path when run as a script
 from skinage.pipeline import profile
 from skinage.profiles import fit_burley, fit_six_gaussians
 from skinage.subject import Subject
@@ -32,7 +32,7 @@ def main() -> None:
     parser.add_argument("--photons", type=int, default=100_000)
     parser.add_argument("--threads", type=int, default=2)
     parser.add_argument("--repeats", type=int, default=3)
-    parser.add_argument("--mcml-photons-per-s", type=float, default=None,
+    parser.add_argument("--mcml-photons-per-s", type=mcml_rate, default=None,
                         help="MCML 1.2.2's rate on one core of this machine (default: the stored measurements)")
     args = parser.parse_args()
 
@@ -60,6 +60,9 @@ def main() -> None:
     for name, rate in baselines.items():
         mcml_s = N_WAVELENGTHS * args.photons / rate
         print(f"vs MCML on one core ({name}, {rate:.3g}/s, ~{mcml_s:.1f} s): {mcml_s / best:.1f}x faster")
+    if (args.photons, args.threads) != (100_000, 2):
+        print(f"the issue's verdicts (<= {REQUIRED_S:g} s, aim <= {AIM_S:g} s) apply to 1e5 photons on 2 threads only")
+        return
     print(f"required <= {REQUIRED_S:g} s: {'PASS' if best <= REQUIRED_S else 'FAIL'}; aim <= {AIM_S:g} s: "
           f"{'met' if best <= AIM_S else 'not met'}")
 

@@ -53,6 +53,17 @@ STACKS = {
 }
 
 
+def mcml_rate(text: str) -> float:
+    """argparse type of ``--mcml-photons-per-s``: a finite rate > 0."""
+    try:
+        rate = float(text)
+    except ValueError:
+        rate = float("nan")
+    if not (0 < rate < float("inf")):
+        raise argparse.ArgumentTypeError(f"{text!r} is not a rate in photons/s (a finite number > 0)")
+    return rate
+
+
 def photons_per_s(stack: Stack, photons: int, threads: int, repeats: int) -> float:
     """Best wall-clock rate over ``repeats`` runs."""
     best = float("inf")
@@ -67,7 +78,7 @@ def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[1])
     parser.add_argument("--photons", type=int, default=1_000_000)
     parser.add_argument("--repeats", type=int, default=3)
-    parser.add_argument("--mcml-photons-per-s", type=float, default=None,
+    parser.add_argument("--mcml-photons-per-s", type=mcml_rate, default=None,
                         help="MCML 1.2.2's rate for this case on one core of this machine (default: the stored measurements)")
     args = parser.parse_args()
     baselines = {"quoted in issue 3": MCML_QUOTED}
