@@ -18,7 +18,7 @@ import argparse
 import statistics
 import time
 
-from bench_transport import MCML_MEASURED, MCML_QUOTED, mcml_rate  # bench/ is on the path when run as a script
+from bench_transport import mcml_baselines, mcml_rate  # bench/ is on the path when run as a script
 from skinage.pipeline import profile
 from skinage.profiles import fit_burley, fit_six_gaussians
 from skinage.subject import Subject
@@ -52,11 +52,7 @@ def main() -> None:
     print(f"{N_WAVELENGTHS} wavelengths x {args.photons:.0e} photons, {args.threads} threads, {args.repeats} runs")
     print(f"pipeline wall time: best {best:.2f} s, median {median:.2f} s (of which fits {min(fits):.2f} s)")
     print(f"photons/s through the pipeline: {N_WAVELENGTHS * args.photons / best:.3g}")
-    baselines = {"quoted in issue 4": MCML_QUOTED}
-    if args.mcml_photons_per_s is not None:
-        baselines["measured on this machine"] = args.mcml_photons_per_s
-    else:
-        baselines.update({f"measured on {machine}": rate for machine, rate in MCML_MEASURED.items()})
+    baselines = mcml_baselines("quoted in issue 4", args.mcml_photons_per_s)
     for name, rate in baselines.items():
         mcml_s = N_WAVELENGTHS * args.photons / rate
         print(f"vs MCML on one core ({name}, {rate:.3g}/s, ~{mcml_s:.1f} s): {mcml_s / best:.1f}x faster")

@@ -64,6 +64,13 @@ def mcml_rate(text: str) -> float:
     return rate
 
 
+def mcml_baselines(quoted_label: str, measured_here: float | None) -> dict[str, float]:
+    """MCML 1.2.2 one-core rates to compare with: the quoted one, and this machine's or the stored ones."""
+    if measured_here is not None:
+        return {quoted_label: MCML_QUOTED, "measured on this machine": measured_here}
+    return {quoted_label: MCML_QUOTED, **{f"measured on {machine}": rate for machine, rate in MCML_MEASURED.items()}}
+
+
 def photons_per_s(stack: Stack, photons: int, threads: int, repeats: int) -> float:
     """Best wall-clock rate over ``repeats`` runs."""
     best = float("inf")
@@ -81,11 +88,7 @@ def main() -> None:
     parser.add_argument("--mcml-photons-per-s", type=mcml_rate, default=None,
                         help="MCML 1.2.2's rate for this case on one core of this machine (default: the stored measurements)")
     args = parser.parse_args()
-    baselines = {"quoted in issue 3": MCML_QUOTED}
-    if args.mcml_photons_per_s is not None:
-        baselines["measured on this machine"] = args.mcml_photons_per_s
-    else:
-        baselines.update({f"measured on {machine}": rate for machine, rate in MCML_MEASURED.items()})
+    baselines = mcml_baselines("quoted in issue 3", args.mcml_photons_per_s)
     print(f"{args.photons} photons per run, best of {args.repeats}; MCML 1.2.2 on one core (photons/s): {baselines}")
     all_rates = {}
     for name, stack in STACKS.items():
