@@ -5,7 +5,7 @@
 //! and Fresnel formulas of a step, likewise split otherwise.
 //!
 //! Every operation is the IEEE-exact instruction of the corresponding array operation (+, −, ×,
-//! ÷, √, ordered comparisons, blends, integer bit moves; no fused multiply-add), so the shared
+//! ÷, √, fused multiply-add, ordered comparisons, blends, integer bit moves), so the shared
 //! formulas give the same bits with either type.
 //!
 //! Safety: every method executes AVX-512F/DQ instructions, so these types may only be used where
@@ -26,7 +26,7 @@ const _: () = assert!(W == 8 && L == 16, "a Z8 holds eight f64 lanes, a Z16 sixt
 macro_rules! register {
     ($z:ident, $bits:ident, $mask:ident, $m:ty, $vec:ty, $ivec:ty, $elem:ty, $ielem:ty, $arr:ident, $flags:ident, $format:expr,
      load = $load:ident, store = $store:ident, set1 = $set1:ident, iset1 = $iset1:ident,
-     add = $add:ident, sub = $sub:ident, mul = $mul:ident, div = $div:ident, xor = $xor:ident, sqrt = $sqrt:ident,
+     add = $add:ident, sub = $sub:ident, mul = $mul:ident, div = $div:ident, xor = $xor:ident, sqrt = $sqrt:ident, fma = $fma:ident,
      cmp = $cmp:ident, blend = $blend:ident, cast_i = $cast_i:ident, cast_f = $cast_f:ident,
      isub = $isub:ident, icmpeq = $icmpeq:ident, sllv = $sllv:ident, srlv = $srlv:ident, movepi = $movepi:ident, movm = $movm:ident) => {
         #[doc = concat!("Lanes of ", stringify!($elem), " in one AVX-512 register (the array form is [`", stringify!($arr), "`]).")]
@@ -244,6 +244,11 @@ macro_rules! register {
                 $z(unsafe { $sqrt(self.0) })
             }
             #[inline(always)]
+            fn mul_add(self, a: $z, b: $z) -> $z {
+                // SAFETY: as above.
+                $z(unsafe { $fma(self.0, a.0, b.0) })
+            }
+            #[inline(always)]
             fn all(m: $mask) -> bool {
                 m.0 == <$m>::MAX
             }
@@ -257,13 +262,13 @@ macro_rules! register {
 
 register!(Z8, ZBits, ZMask, u8, __m512d, __m512i, f64, u64, F8, M8, DOUBLE,
     load = _mm512_loadu_pd, store = _mm512_storeu_pd, set1 = _mm512_set1_pd, iset1 = _mm512_set1_epi64,
-    add = _mm512_add_pd, sub = _mm512_sub_pd, mul = _mm512_mul_pd, div = _mm512_div_pd, xor = _mm512_xor_pd, sqrt = _mm512_sqrt_pd,
+    add = _mm512_add_pd, sub = _mm512_sub_pd, mul = _mm512_mul_pd, div = _mm512_div_pd, xor = _mm512_xor_pd, sqrt = _mm512_sqrt_pd, fma = _mm512_fmadd_pd,
     cmp = _mm512_cmp_pd_mask, blend = _mm512_mask_blend_pd, cast_i = _mm512_castpd_si512, cast_f = _mm512_castsi512_pd,
     isub = _mm512_sub_epi64, icmpeq = _mm512_cmpeq_epi64_mask, sllv = _mm512_sllv_epi64, srlv = _mm512_srlv_epi64, movepi = _mm512_movepi64_mask, movm = _mm512_movm_epi64);
 
 register!(Z16, ZBits16, ZMask16, u16, __m512, __m512i, f32, u32, S16, N16, SINGLE,
     load = _mm512_loadu_ps, store = _mm512_storeu_ps, set1 = _mm512_set1_ps, iset1 = _mm512_set1_epi32,
-    add = _mm512_add_ps, sub = _mm512_sub_ps, mul = _mm512_mul_ps, div = _mm512_div_ps, xor = _mm512_xor_ps, sqrt = _mm512_sqrt_ps,
+    add = _mm512_add_ps, sub = _mm512_sub_ps, mul = _mm512_mul_ps, div = _mm512_div_ps, xor = _mm512_xor_ps, sqrt = _mm512_sqrt_ps, fma = _mm512_fmadd_ps,
     cmp = _mm512_cmp_ps_mask, blend = _mm512_mask_blend_ps, cast_i = _mm512_castps_si512, cast_f = _mm512_castsi512_ps,
     isub = _mm512_sub_epi32, icmpeq = _mm512_cmpeq_epi32_mask, sllv = _mm512_sllv_epi32, srlv = _mm512_srlv_epi32, movepi = _mm512_movepi32_mask, movm = _mm512_movm_epi32);
 

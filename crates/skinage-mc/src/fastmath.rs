@@ -1,8 +1,9 @@
 //! Elementary functions written with arithmetic and bit operations only (no branches, no table
 //! look-ups, no library calls), so that loops over photon lanes vectorise. Each is accurate to a
 //! few ulp (tests compare with the standard library) and gives the same bits on every instruction
-//! set, because it uses only IEEE-exact operations (+, −, ×, ÷, sqrt, bit moves) and no fused
-//! multiply-add.
+//! set, because it uses only IEEE-exact operations (+, −, ×, ÷, sqrt, fused multiply-add, bit
+//! moves): the vector tracers run where the processor has FMA (AVX2 + FMA, AVX-512), and the
+//! portable one gets the same single rounding from `mul_add` in software where it has none.
 //!
 //! [Cody80] Cody & Waite (1980), Software Manual for the Elementary Functions (argument reduction
 //!          with a split ln 2, exponent scaling).
@@ -32,8 +33,8 @@ fn lowest(d: &[f64], n: usize) -> &[f64] {
 }
 
 /// Σ x^k / d_k for k = 0..n−1 (n ≤ 16), with `d` listed from the highest power down to x^0, by
-/// Estrin's scheme: pairs c_2i + c_2i+1·x, then pairs of those with x², x⁴, x⁸ [Knu97 §4.6.4],
-/// a dependency chain of depth ⌈log2 n⌉ instead of n. The loops have constant trip counts and
+/// Estrin's scheme: pairs c_2i + c_2i+1·x (one fused multiply-add each), then pairs of those
+/// with x², x⁴, x⁸ [Knu97 §4.6.4], a dependency chain of depth ⌈log2 n⌉ instead of n. The loops have constant trip counts and
 /// the `len` tests are constants once `d` is known, so only the needed operations remain.
 #[inline(always)]
 fn series<R: Real>(x: R, d: &[f64]) -> R {
@@ -46,7 +47,7 @@ fn series<R: Real>(x: R, d: &[f64]) -> R {
         ($len:expr, $xp:expr, $($i:literal)*) => {
             $(
                 if 2 * $i + 1 < $len {
-                    t[$i] = t[2 * $i] + t[2 * $i + 1] * $xp;
+                    t[$i] = t[2 * $i + 1].mul_add($xp, t[2 * $i]);
                 } else if 2 * $i < $len {
                     t[$i] = t[2 * $i];
                 }
@@ -173,8 +174,8 @@ fn cos_sin_quarters<R: Real>(v: R, sin_terms: usize, cos_terms: usize) -> (R, R)
     let (q, q_bits) = round_split(v);
     let theta = (v - q) * R::splat(std::f64::consts::FRAC_PI_2);
     let t2 = theta * theta;
-    let s = theta + theta * t2 * series(t2, lowest(&SIN_SERIES, sin_terms));
-    let c = R::splat(1.0) - t2 * series(t2, lowest(&COS_SERIES, cos_terms));
+    let s = (theta * t2).mul_add(series(t2, lowest(&SIN_SERIES, sin_terms)), theta);
+    let c = (-t2).mul_add(series(t2, lowest(&COS_SERIES, cos_terms)), R::splat(1.0));
     // Quarter turns: q odd maps (c, s) to (−s, c); q = 2 or 3 (mod 4) negates both.
     let odd = R::bits_eq(q_bits & R::bits_splat(1), R::bits_splat(1));
     let half = R::bits_eq(q_bits & R::bits_splat(2), R::bits_splat(2));

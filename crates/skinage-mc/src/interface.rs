@@ -182,10 +182,10 @@ impl<R: Real> Sheet<R> {
             }
             // Clearance h (positive on the packet's side) and dh/dt at distance t.
             // Sines and cosines to 1e-12 (fastmath.rs): h to 1e-12·A, far below ON_SURFACE_MM.
-            let (sp, cp) = sin_cos_coarse(p0 + alpha * t);
-            let (sq, cq) = sin_cos_coarse(q0 + beta * t);
-            let h = sigma * (self.z_mean + self.amplitude * sp * sq - (p[2] + u[2] * t));
-            let dh = sigma * (self.amplitude * (alpha * cp * sq + beta * sp * cq) - u[2]);
+            let (sp, cp) = sin_cos_coarse(alpha.mul_add(t, p0));
+            let (sq, cq) = sin_cos_coarse(beta.mul_add(t, q0));
+            let h = sigma * (self.amplitude * sp).mul_add(sq, self.z_mean - u[2].mul_add(t, p[2]));
+            let dh = sigma * self.amplitude.mul_add((alpha * cp).mul_add(sq, beta * sp * cq), -u[2]);
             let cross = !done & h.le(c(ON_SURFACE_MM)) & dh.lt(c(0.0));
             t_hit = R::select(cross, t, t_hit);
             for (k, v) in [sp, cp, sq, cq].into_iter().enumerate() {
@@ -230,7 +230,7 @@ impl<R: Real> Sheet<R> {
 /// advance.
 #[inline(always)]
 fn safe_advance<R: Real>(h: R, dh: R, m: R) -> R {
-    let disc = (dh * dh + R::splat(2.0) * m * h).sqrt();
+    let disc = dh.mul_add(dh, R::splat(2.0) * m * h).sqrt();
     let away = R::splat(0.0).lt(dh);
     R::select(away, dh + disc, R::splat(2.0) * h) / R::select(away, m, disc - dh)
 }

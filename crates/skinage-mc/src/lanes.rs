@@ -737,9 +737,9 @@ macro_rules! tracer_for {
 }
 
 #[cfg(target_arch = "x86_64")]
-tracer_for!(avx512, RegisterKernel, "avx512f,avx512dq,avx512vl,avx2");
+tracer_for!(avx512, RegisterKernel, "avx512f,avx512dq,avx512vl,avx2,fma");
 #[cfg(target_arch = "x86_64")]
-tracer_for!(avx2, ArrayKernel, "avx2");
+tracer_for!(avx2, ArrayKernel, "avx2,fma");
 tracer_for!(portable, ArrayKernel);
 
 /// How a tracer computes: its single-precision lanes `R` (the step's elementary functions, spin
@@ -925,10 +925,10 @@ fn trace_batch_searching(m: &Medium, roulette: Roulette, seed: u64, batch: u64, 
     {
         use std::arch::is_x86_feature_detected as has;
         // SAFETY: each tracer runs only where the processor has the features it was compiled for.
-        if has!("avx512f") && has!("avx512dq") && has!("avx512vl") {
+        if has!("avx512f") && has!("avx512dq") && has!("avx512vl") && has!("fma") {
             return unsafe { avx512::trace(m, roulette, seed, batch, photons, search_iterations, tally) };
         }
-        if has!("avx2") {
+        if has!("avx2") && has!("fma") {
             return unsafe { avx2::trace(m, roulette, seed, batch, photons, search_iterations, tally) };
         }
     }
@@ -1020,10 +1020,10 @@ mod tests {
         #[cfg(target_arch = "x86_64")]
         {
             use std::arch::is_x86_feature_detected as has;
-            if has!("avx2") {
+            if has!("avx2") && has!("fma") {
                 assert_eq!(run(avx2::trace), reference, "AVX2 tracer");
             }
-            if has!("avx512f") && has!("avx512dq") && has!("avx512vl") {
+            if has!("avx512f") && has!("avx512dq") && has!("avx512vl") && has!("fma") {
                 assert_eq!(run(avx512::trace), reference, "AVX-512 tracer");
             }
         }

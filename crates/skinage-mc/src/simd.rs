@@ -430,6 +430,8 @@ pub trait Real: Copy + Add<Output = Self> + Sub<Output = Self> + Mul<Output = Se
     fn eq(self, o: Self) -> Self::Mask;
     fn select(m: Self::Mask, a: Self, b: Self) -> Self;
     fn sqrt(self) -> Self;
+    /// self·a + b with one rounding (fused multiply-add; exact in every type, so the same bits).
+    fn mul_add(self, a: Self, b: Self) -> Self;
     /// Whether the flag is set in every lane.
     fn all(m: Self::Mask) -> bool;
     /// Whether the flag is set in any lane.
@@ -493,6 +495,10 @@ impl Real for f64 {
     #[inline(always)]
     fn select(m: bool, a: f64, b: f64) -> f64 {
         if m { a } else { b }
+    }
+    #[inline(always)]
+    fn mul_add(self, a: f64, b: f64) -> f64 {
+        f64::mul_add(self, a, b)
     }
     #[inline(always)]
     fn sqrt(self) -> f64 {
@@ -571,6 +577,14 @@ impl Real for F8 {
         F8(r)
     }
     #[inline(always)]
+    fn mul_add(self, a: F8, b: F8) -> F8 {
+        let mut r = self.0;
+        for i in 0..r.len() {
+            r[i] = f64::mul_add(self.0[i], a.0[i], b.0[i]);
+        }
+        F8(r)
+    }
+    #[inline(always)]
     fn sqrt(self) -> F8 {
         F8(self.0.map(f64::sqrt))
     }
@@ -627,6 +641,10 @@ impl Real for f32 {
     #[inline(always)]
     fn select(m: bool, a: f32, b: f32) -> f32 {
         if m { a } else { b }
+    }
+    #[inline(always)]
+    fn mul_add(self, a: f32, b: f32) -> f32 {
+        f32::mul_add(self, a, b)
     }
     #[inline(always)]
     fn sqrt(self) -> f32 {
@@ -691,6 +709,14 @@ impl Real for S16 {
         let mut r = a.0;
         for i in 0..L {
             r[i] = f32::from_bits((a.0[i].to_bits() & m.0[i]) | (b.0[i].to_bits() & !m.0[i]));
+        }
+        S16(r)
+    }
+    #[inline(always)]
+    fn mul_add(self, a: S16, b: S16) -> S16 {
+        let mut r = self.0;
+        for i in 0..r.len() {
+            r[i] = f32::mul_add(self.0[i], a.0[i], b.0[i]);
         }
         S16(r)
     }
