@@ -8,13 +8,13 @@ dermo-epidermal junction (A = 0.04 mm, period 0.15 mm, Eq. 1 of [IG15]).
 
 Prints photons/s (wall clock, best of ``--repeats``) for 1 and 2 threads, the ratio 2/1, the cost of
 the corrugated junction over the planar stack, and the ratio to MCML 1.2.2 on one core: 2.0e5 photons/s as
-quoted in the issue, and as measured with MCML's own build (``gcc -O3 -march=native``) on the machine named
-below, or on yours with ``--mcml-photons-per-s``. Required of the planar case: >= 1.0e6 photons/s on one
-thread and >= 1.9e6 on two, i.e. 5x and 9.5x the issue's MCML (the verdict against the quoted rate is
-the absolute one); on a machine slower or faster than the issue's, the ratios to MCML measured there are
-the fair reading, and every verdict is printed. The
-corrugated case is reported with its cost over planar, which the issue asks to be small. The machine may
-be shared with other work: quote the numbers with that caveat.
+quoted in the issue, and as measured with MCML's own build (``gcc -O3 -march=native``) on the machines in
+``MCML_MEASURED``, or on yours with ``--mcml-photons-per-s``. Required of the planar case: >= 1.0e6
+photons/s on one thread and >= 1.9e6 on two, i.e. 5x and 9.5x the issue's MCML (the verdict against the
+quoted rate is the absolute one); on a machine slower or faster than the issue's, the ratios to MCML
+measured there are the fair reading, and every verdict is printed. The corrugated case is reported with
+its cost over planar, which the issue asks to be small. The machine may be shared with other work: quote
+the numbers with that caveat.
 
 Run: ``python bench/bench_transport.py [--photons 1000000] [--repeats 3] [--mcml-photons-per-s RATE]``
 

@@ -34,8 +34,8 @@ fn lowest(d: &[f64], n: usize) -> &[f64] {
 
 /// Σ x^k / d_k for k = 0..n−1 (n ≤ 16), with `d` listed from the highest power down to x^0, by
 /// Estrin's scheme: pairs c_2i + c_2i+1·x (one fused multiply-add each), then pairs of those
-/// with x², x⁴, x⁸ [Knu97 §4.6.4], a dependency chain of depth ⌈log2 n⌉ instead of n. The loops have constant trip counts and
-/// the `len` tests are constants once `d` is known, so only the needed operations remain.
+/// with x², x⁴, x⁸ [Knu97 §4.6.4], a dependency chain of depth ⌈log2 n⌉ instead of n. The `len`
+/// tests are constants once `d` is known, so only the needed operations remain.
 #[inline(always)]
 fn series<R: Real>(x: R, d: &[f64]) -> R {
     let n = d.len();
