@@ -6,7 +6,8 @@
 //!
 //! One step of every lane computes, with selects instead of branches: the free path (drawn when
 //! the last one was used up), the distances to the two surfaces of the lane's layer (a plane by
-//! MCML's formula, a sinusoid by the joint root search of interface.rs), the absorption along the
+//! MCML's formula, a sinusoid by the root search of interface.rs, made for eight packets at a time
+//! through the search queue described at [`Lanes`]), the absorption along the
 //! segment (weight, deposit site), the move, the new direction after scattering, and the Fresnel
 //! choice with the local normal; a packet transmitted into the next layer takes that layer's index
 //! (every coefficient is read per step from tables by layer). The physics is that of photon.rs; only
@@ -28,8 +29,9 @@
 //! −ln(1 − ξ) is therefore at most 15.9 mean free paths (a tail of probability 1.2e-7 per step).
 //!
 //! Determinism: the lanes of a batch are stepped in a fixed order, lane j draws only from stream
-//! (seed, k·L + j), and the elementary functions are exact-operation polynomials (fastmath.rs),
-//! so a batch gives the same bits on any thread and with any of the vector instruction sets.
+//! (seed, k·L + j) for whichever packet it holds, the search queue's order is fixed, and the
+//! elementary functions are exact-operation polynomials (fastmath.rs), so a batch gives the same
+//! bits on any thread and with any of the vector instruction sets.
 
 // Index loops over the lanes are the form the compiler maps onto single vector instructions.
 #![allow(clippy::needless_range_loop)]
@@ -45,9 +47,10 @@ use crate::rng::{next, stream_state, unit, PhotonRng};
 use crate::simd::{Real, D16, F8, L, M8, N16, S16, U8, V16, W};
 use crate::tally::{PhotonSums, Tally};
 
-/// Iterations of the lanes' joint interface search; a lane not settled by then (a near-tangent ray)
-/// finishes its step in the scalar tracer, so the other lanes do not wait for it. 16 rather than
-/// fewer: a scalar step costs more than the extra vector iterations (issue-3 corrugated benchmark).
+/// Iterations of the queue's joint interface search; a packet not settled by then (a near-tangent
+/// ray) finishes its step in the scalar tracer, so the other packets do not wait for it. 16 rather
+/// than fewer: a scalar step costs more than the extra vector iterations (issue-3 corrugated
+/// benchmark, measured when each step searched in place).
 /// (0 hands every step near a sinusoid to the scalar tracer: the cross-check in the tests.)
 const LANE_SEARCH_ITERATIONS: usize = 16;
 /// |g| below which scattering is isotropic (as in phase.rs).
@@ -72,6 +75,10 @@ struct LayerTable {
     /// 1 where the top (bottom) surface of the layer is a sinusoid, else 0.
     top_sinusoid: Vec<f32>,
     bot_sinusoid: Vec<f32>,
+    /// Depth range [z̄ − A, z̄ + A] (mm) of the surface at the top (bottom) of each layer, lower and
+    /// upper end, for the test of which steps may meet a sinusoid.
+    top_band: [Vec<f32>; 2],
+    bot_band: [Vec<f32>; 2],
     /// Depth (mm) of the top and bottom plane of each layer.
     z_top: Vec<f64>,
     z_bot: Vec<f64>,
@@ -103,6 +110,8 @@ impl LayerTable {
             eta_down: pad(per_layer(&|l| layer(l).eta / if l + 1 == n { m.eta_below } else { m.layers[l + 1].eta })),
             top_sinusoid: pad(per_layer(&sinusoid)),
             bot_sinusoid: pad(per_layer(&|l| sinusoid(l + 1))),
+            top_band: [pad(per_layer(&|l| m.surfaces[l].band().0)), pad(per_layer(&|l| m.surfaces[l].band().1))],
+            bot_band: [pad(per_layer(&|l| m.surfaces[l + 1].band().0)), pad(per_layer(&|l| m.surfaces[l + 1].band().1))],
             z_top: padded(per_layer(&|l| m.surfaces[l].band().0)),
             z_bot: padded(per_layer(&|l| m.surfaces[l + 1].band().0)),
             sheet: Sheet {
@@ -173,7 +182,52 @@ struct Outcome {
     rare: u32,
 }
 
+/// What the interface search found for a packet: the exact distances (mm) to the top and bottom
+/// surfaces of its layer (the plane's distance, or infinity, where a surface was not crossed), the
+/// sines and cosines at each crossing (top, bottom; for [`Sheet::normal_from_trig`]), and whether
+/// the search did not settle (the step then goes to the scalar tracer).
+#[derive(Default)]
+struct Found {
+    top: f64,
+    bot: f64,
+    trig: [[f64; 4]; 2],
+    unsettled: bool,
+}
+
+/// A packet taken out of its lane because its step may meet a sinusoid: its state, the step's
+/// distances as the lanes computed them (single precision: to the scattering site and to the
+/// planes, infinite toward a sinusoid), and, once searched, what the search found. (In a free
+/// slot, `sums` is a spare buffer.)
+#[derive(Default)]
+struct Parked {
+    pos: [f64; 3],
+    u: [f32; 3],
+    w: f64,
+    /// The step's free path (drawn before parking; the search is made for it).
+    free_path: f32,
+    layer: u32,
+    segments: u32,
+    absorbed: f64,
+    absorbed_in_layer: f64,
+    sums: PhotonSums,
+    to_scatter: f32,
+    to_top: f32,
+    to_bot: f32,
+    found: Found,
+}
+
 /// The packets of one batch in flight, one per lane, with their layers' constants per lane.
+///
+/// The search queue. A step that may meet a sinusoid needs the root search of interface.rs,
+/// whose rounds are a chain of dependent operations: an eight-lane search costs about as much as
+/// a one-lane one. Searched where they arise, steps near the junction filled the eight lanes of a
+/// search call with fewer than two packets on average (docs/transport.md). So such a packet is
+/// parked (`waiting`) before its step, its lane takes another packet, and the waiting packets are
+/// searched eight at a time; they are then `ready` and take the next free lanes, where their step
+/// completes with what the search found. A free lane takes a ready packet first, then a new
+/// photon; when neither is left the waiting packets are searched however few. The result for
+/// each packet is the same as searching it in place; only the order in which packets use a lane's
+/// random stream changes, which is fixed for a batch.
 struct Lanes<'m> {
     m: &'m Medium,
     table: LayerTable,
@@ -194,6 +248,18 @@ struct Lanes<'m> {
     absorbed: D16,
     absorbed_in_layer: D16,
     active: N16,
+    /// Lanes holding a packet back from the search queue, and what its search found.
+    searched: N16,
+    found_top: D16,
+    found_bot: D16,
+    found_trig: [[D16; 4]; 2],
+    found_unsettled: N16,
+    /// Parked packets in place: `waiting` lists the slots of those not yet searched (fewer than
+    /// `W`), `ready` of those searched and waiting for a lane, `free` the empty ones.
+    slots: Vec<Parked>,
+    waiting: Vec<usize>,
+    ready: Vec<usize>,
+    free: Vec<usize>,
     records_paths: bool,
     /// Generator states of lanes 0–7 and 8–15.
     rng: [[U8; 4]; 2],
@@ -227,6 +293,15 @@ impl<'m> Lanes<'m> {
             absorbed: zd,
             absorbed_in_layer: zd,
             active: no,
+            searched: no,
+            found_top: zd,
+            found_bot: zd,
+            found_trig: [[zd; 4]; 2],
+            found_unsettled: no,
+            slots: Vec::new(),
+            waiting: Vec::with_capacity(W),
+            ready: Vec::new(),
+            free: Vec::new(),
             records_paths: !tally.new_photon(m.n_layers()).path_is_empty(),
             rng,
             sums: (0..L).map(|_| tally.new_photon(m.n_layers())).collect(),
@@ -236,25 +311,147 @@ impl<'m> Lanes<'m> {
     /// Starts a packet in lane `j` [WJ92 ch. 3, "launching"].
     #[inline(always)]
     fn launch(&mut self, j: usize) {
+        if self.records_paths && self.sums[j].path_is_empty() {
+            // The lane's buffer went to a new parking slot.
+            self.sums[j] = PhotonSums::new(self.m.n_layers());
+        }
         let mut sums = std::mem::take(&mut self.sums[j]);
         sums.reset();
-        let p = Photon::launch(self.m, sums);
+        let mut p = Photon::launch(self.m, sums);
+        // The first free path now, from the lane's stream: a lane refilled before its step (the
+        // search queue) must not take the free path drawn for the step, which decided that its
+        // previous packet be parked (a long one more often) and went with that packet.
+        p.free_path = self.with_rng(j, |_, rng| rng.free_path());
         self.store(j, p);
         self.active.0[j] = u32::MAX;
     }
 
-    /// Ends the packet in lane j: its sums go to the tally; the lane takes the next photon if
-    /// `more`, else falls idle.
+    /// Ends the packet in lane j: its sums go to the tally, and the lane falls idle.
     #[inline(always)]
-    fn close(&mut self, j: usize, more: bool, tally: &mut Tally) {
+    fn close(&mut self, j: usize, tally: &mut Tally) {
         self.leave_layer(j, tally);
         self.sums[j].add_absorbed(self.absorbed.0[j]);
         self.absorbed.0[j] = 0.0;
         tally.close_photon(&self.sums[j]);
         self.active.0[j] = 0;
-        if more {
-            self.launch(j);
+    }
+
+    /// Lane j (idle, or its packet just parked) takes its next packet: a ready one, else a new
+    /// photon while any of the batch's `photons` is left (`launched` counts them), else, when
+    /// packets are waiting, those are searched now and the lane takes one; else it stays idle.
+    /// Returns a ready packet's step (free path, distances to the scattering site, top and bottom
+    /// surfaces), else `None`.
+    ///
+    /// # Safety
+    /// The processor must have the instruction set that `K` uses.
+    #[inline(always)]
+    unsafe fn refill<K: Kernel>(&mut self, j: usize, photons: u64, launched: &mut u64) -> Option<[f32; 4]> {
+        if self.ready.is_empty() && *launched == photons && !self.waiting.is_empty() {
+            // SAFETY: the caller guarantees K's instruction set.
+            unsafe { self.search_waiting::<K>() };
         }
+        if let Some(i) = self.ready.pop() {
+            return Some(self.unpark(j, i));
+        }
+        if *launched < photons {
+            self.launch(j);
+            *launched += 1;
+        }
+        None
+    }
+
+    /// Parks the packet of lane j before its step, with the step's free path and distances
+    /// (module docs of [`Lanes`]); eight waiting are searched at once. The lane is left empty.
+    ///
+    /// # Safety
+    /// The processor must have the instruction set that `K` uses.
+    #[inline(always)]
+    unsafe fn park<K: Kernel>(&mut self, j: usize, free_path: f32, to_scatter: f32, to_top: f32, to_bot: f32) {
+        let i = self.free.pop().unwrap_or_else(|| {
+            self.slots.push(Parked::default());
+            self.slots.len() - 1
+        });
+        let q = &mut self.slots[i];
+        q.pos = [self.pos[0].0[j], self.pos[1].0[j], self.pos[2].0[j]];
+        q.u = [self.u[0].0[j], self.u[1].0[j], self.u[2].0[j]];
+        (q.w, q.free_path, q.layer, q.segments) = (self.w.0[j], free_path, self.layer.0[j], self.segments.0[j]);
+        (q.absorbed, q.absorbed_in_layer) = (self.absorbed.0[j], self.absorbed_in_layer.0[j]);
+        (q.to_scatter, q.to_top, q.to_bot) = (to_scatter, to_top, to_bot);
+        std::mem::swap(&mut q.sums, &mut self.sums[j]);
+        (self.absorbed.0[j], self.absorbed_in_layer.0[j]) = (0.0, 0.0);
+        self.active.0[j] = 0;
+        self.waiting.push(i);
+        if self.waiting.len() == W {
+            // SAFETY: the caller guarantees K's instruction set.
+            unsafe { self.search_waiting::<K>() };
+        }
+    }
+
+    /// The searched packet of slot i into lane j, with what its search found; returns its step as
+    /// [`Lanes::refill`] does.
+    #[inline(always)]
+    fn unpark(&mut self, j: usize, i: usize) -> [f32; 4] {
+        let q = &mut self.slots[i];
+        for k in 0..3 {
+            self.pos[k].0[j] = q.pos[k];
+            self.u[k].0[j] = q.u[k];
+        }
+        (self.w.0[j], self.free_path.0[j], self.layer.0[j], self.segments.0[j]) = (q.w, q.free_path, q.layer, q.segments);
+        (self.absorbed.0[j], self.absorbed_in_layer.0[j]) = (q.absorbed, q.absorbed_in_layer);
+        std::mem::swap(&mut q.sums, &mut self.sums[j]);
+        let f = &q.found;
+        (self.found_top.0[j], self.found_bot.0[j]) = (f.top, f.bot);
+        for s in 0..2 {
+            for k in 0..4 {
+                self.found_trig[s][k].0[j] = f.trig[s][k];
+            }
+        }
+        self.found_unsettled.0[j] = if f.unsettled { u32::MAX } else { 0 };
+        self.searched.0[j] = u32::MAX;
+        self.active.0[j] = u32::MAX;
+        self.free.push(i);
+        let q = &self.slots[i];
+        [q.free_path, q.to_scatter, q.to_top, q.to_bot]
+    }
+
+    /// The waiting packets (at most `W`) searched in one vector search; they become ready.
+    ///
+    /// # Safety
+    /// The processor must have the instruction set that `K` uses.
+    #[inline(always)]
+    unsafe fn search_waiting<K: Kernel>(&mut self) {
+        let zero = F8::splat(0.0);
+        let (mut p, mut u, mut ts, mut top, mut bot) = ([zero; 3], [zero; 3], zero, zero, zero);
+        let (mut on_top, mut on_bot) = (M8([0; W]), M8([0; W]));
+        let mut layer = V16([0; L]);
+        let flag = |b: bool| if b { u64::MAX } else { 0 };
+        for (n, &i) in self.waiting.iter().enumerate() {
+            let q = &self.slots[i];
+            for k in 0..3 {
+                p[k].0[n] = q.pos[k];
+                u[k].0[n] = f64::from(q.u[k]);
+            }
+            (ts.0[n], top.0[n], bot.0[n]) = (f64::from(q.to_scatter), f64::from(q.to_top), f64::from(q.to_bot));
+            layer.0[n] = q.layer;
+            let l = q.layer as usize;
+            (on_top.0[n], on_bot.0[n]) = (flag(self.table.top_sinusoid[l] > 0.5), flag(self.table.bot_sinusoid[l] > 0.5));
+        }
+        // SAFETY: the caller guarantees K's instruction set.
+        let f = unsafe {
+            let (top_sheet, bot_sheet) = (lookup_sheets::<K>(&self.table, &layer), lookup_sheets::<K>(&self.table, &layer.wrapping_add(V16([1; L]))));
+            search::<K>([&top_sheet[0], &bot_sheet[0]], p, u, ts, [top, bot], [on_top, on_bot], self.search_iterations)
+        };
+        for (n, &i) in self.waiting.iter().enumerate() {
+            let q = &mut self.slots[i].found;
+            (q.top, q.bot, q.unsettled) = (f.top.0[n], f.bot.0[n], f.unsettled.get(n));
+            for s in 0..2 {
+                for k in 0..4 {
+                    q.trig[s][k] = f.trig[s][k].0[n];
+                }
+            }
+        }
+        self.ready.extend_from_slice(&self.waiting);
+        self.waiting.clear();
     }
 
     /// Lane j's absorption in its layer goes to the tally.
@@ -294,14 +491,21 @@ impl<'m> Lanes<'m> {
     fn step_scalar(&mut self, j: usize, tally: &mut Tally) -> bool {
         self.leave_layer(j, tally);
         let mut p = self.load(j);
+        let alive = self.with_rng(j, |l, rng| step(l.m, l.roulette, &mut p, rng, tally));
+        self.store(j, p);
+        alive
+    }
+
+    /// `f` with lane j's random stream as a scalar generator, which then goes back to the lane.
+    #[inline(always)]
+    fn with_rng<T>(&mut self, j: usize, f: impl FnOnce(&mut Self, &mut PhotonRng) -> T) -> T {
         let (h, i) = (j / W, j % W);
         let mut rng = PhotonRng(self.rng[h].map(|s| s.0[i]));
-        let alive = step(self.m, self.roulette, &mut p, &mut rng, tally);
+        let out = f(self, &mut rng);
         for k in 0..4 {
             self.rng[h][k].0[i] = rng.0[k];
         }
-        self.store(j, p);
-        alive
+        out
     }
 
     /// The absorbed weight of every lane that deposited some, into the depth bins (the sums per
@@ -312,9 +516,12 @@ impl<'m> Lanes<'m> {
     }
 
     /// The per-lane part of a step: deposits, paths, then the lanes with rare events one by one;
-    /// a lane whose packet ended takes the next photon of the batch while any is left.
+    /// a lane whose packet ended takes the next packet ([`Lanes::refill`]).
+    ///
+    /// # Safety
+    /// The processor must have the instruction set that `K` uses.
     #[inline(always)]
-    fn finish_lanes(&mut self, o: &Outcome, photons: u64, launched: &mut u64, tally: &mut Tally) {
+    unsafe fn finish_lanes<K: Kernel>(&mut self, o: &Outcome, photons: u64, launched: &mut u64, tally: &mut Tally) {
         self.deposit(o, tally);
         if self.records_paths {
             for j in 0..L {
@@ -337,9 +544,9 @@ impl<'m> Lanes<'m> {
             rare &= rare - 1;
             let alive = if o.scalar.get(j) { self.step_scalar(j, tally) } else { self.finish_rare(j, o, tally) };
             if !alive {
-                let more = *launched < photons;
-                self.close(j, more, tally);
-                *launched += u64::from(more);
+                self.close(j, tally);
+                // SAFETY: the caller guarantees K's instruction set.
+                unsafe { self.refill::<K>(j, photons, launched) };
             }
         }
     }
@@ -422,31 +629,83 @@ fn k_draw(rng: &mut [[U8; 4]; 2]) -> [S16; 6] {
 /// The flags of a kernel's single-precision lanes.
 type Flags<K> = <<K as Kernel>::R as Real>::Mask;
 
-/// Free path, distances to the two surfaces of the layer and the nearest event [WJ92 ch. 3,
-/// "step size", "hit boundary"]: a plane by MCML's formula, a sinusoid by the lanes' joint root
-/// search (interface.rs) on each half of the lanes in double precision. A search that stops
-/// early, or a step without end, goes scalar.
+/// The step before any interface search [WJ92 ch. 3, "step size", "hit boundary"]: the free path,
+/// the distance to the scattering site, to the plane ahead (infinite toward a sinusoid or away from
+/// the plane), the planes' depths, which surfaces of each lane's layer are sinusoids, and the lanes
+/// to park (bit j for lane j): those whose step may meet a sinusoid and have not been searched.
+struct Path<R: Real> {
+    fp: R,
+    to_scatter: R,
+    to_top: R,
+    to_bot: R,
+    z_top: D16,
+    z_bot: D16,
+    top_sin: R::Mask,
+    bot_sin: R::Mask,
+    park: u32,
+}
+
+/// [`Path`] of every lane, with `fresh` the free path drawn for lanes that need one.
 #[inline(always)]
-unsafe fn k_geometry<K: Kernel>(l: &Lanes, xi_path: &S16) -> Geometry {
+unsafe fn k_path<K: Kernel>(l: &Lanes, fresh: K::R) -> Path<K::R> {
     let c = K::R::splat;
     let inf = c(f64::INFINITY);
-    let uz = K::load(&l.u[2]);
-    // s = −ln ξ' with ξ' = 1 − ξ in [2^−23, 1] (module docs): finite always.
-    let fresh = -ln(c(1.0) - K::load(xi_path));
-    let free_path = K::load(&l.free_path);
-    let fp = K::R::select(free_path.eq(c(0.0)), fresh, free_path);
     let t = &l.table;
+    let uz = K::load(&l.u[2]);
+    let searched = K::mask(l.searched);
+    // A packet back from the search queue keeps the free path its search was made for.
+    let free_path = K::load(&l.free_path);
+    let fp = K::R::select(free_path.eq(c(0.0)) & !searched, fresh, free_path);
     let to_scatter = K::R::select(K::lookup(&t.mu_s, &l.layer).eq(c(0.0)), inf, fp * K::lookup(&t.inv_mu_s, &l.layer)); // clear layer: ∞
     let (up, down) = (uz.lt(c(0.0)), c(0.0).lt(uz));
     // The plane ahead (the top one when going up), one division for both.
-    let (z_top, z_bot) = (K::lookup_wide(&t.z_top, &l.layer), K::lookup_wide(&t.z_bot, &l.layer));
+    let (z_top, z_bot, top_sin, bot_sin) = k_surfaces::<K>(l);
     let dz = K::select_wide(up, &z_top, &z_bot) - l.pos[2];
     let to_plane = (K::narrow(&dz) / uz).max(c(0.0));
-    let active = K::mask(l.active);
-    let (top_sin, bot_sin) = (c(0.5).lt(K::lookup(&t.top_sinusoid, &l.layer)), c(0.5).lt(K::lookup(&t.bot_sinusoid, &l.layer)));
     let to_top = K::R::select(up & !top_sin, to_plane, inf);
     let to_bot = K::R::select(down & !bot_sin, to_plane, inf);
-    let sinusoids = active & (top_sin | bot_sin);
+    // Steps that may meet a sinusoid's band [z̄ − A, z̄ + A] before the scattering site or the
+    // plane: the step's depth range in single precision, widened by a margin far above its
+    // rounding (1e-5 mm plus 1e-6 of the depths), so that a step said to miss the band certainly
+    // does and its search would find no crossing. A NaN (a horizontal ray without end) meets it.
+    let z0 = K::narrow(&l.pos[2]);
+    let z1 = z0 + uz * to_scatter.min(to_top.min(to_bot));
+    let margin = c(1e-5) + c(1e-6) * (z0.abs() + z1.abs());
+    let (lo0, hi0, lo1, hi1) = (z0 - margin, z0 + margin, z1 - margin, z1 + margin);
+    // (Written out twice: a closure here would be compiled without the tracer's instruction set.)
+    let (lo, hi) = (K::lookup(&t.top_band[0], &l.layer), K::lookup(&t.top_band[1], &l.layer));
+    let meets_top = !((hi0.lt(lo) & hi1.lt(lo)) | (hi.lt(lo0) & hi.lt(lo1)));
+    let (lo, hi) = (K::lookup(&t.bot_band[0], &l.layer), K::lookup(&t.bot_band[1], &l.layer));
+    let meets_bot = !((hi0.lt(lo) & hi1.lt(lo)) | (hi.lt(lo0) & hi.lt(lo1)));
+    let park = K::mask(l.active) & !searched & ((top_sin & meets_top) | (bot_sin & meets_bot));
+    Path { fp, to_scatter, to_top, to_bot, z_top, z_bot, top_sin, bot_sin, park: K::bits(park) }
+}
+
+/// Per lane, the depths of the top and bottom planes of its layer (mm), and whether the top and
+/// bottom surfaces are sinusoids.
+#[inline(always)]
+unsafe fn k_surfaces<K: Kernel>(l: &Lanes) -> (D16, D16, Flags<K>, Flags<K>) {
+    let (t, c) = (&l.table, K::R::splat);
+    let (z_top, z_bot) = (K::lookup_wide(&t.z_top, &l.layer), K::lookup_wide(&t.z_bot, &l.layer));
+    (z_top, z_bot, c(0.5).lt(K::lookup(&t.top_sinusoid, &l.layer)), c(0.5).lt(K::lookup(&t.bot_sinusoid, &l.layer)))
+}
+
+/// [`Path`] when no lane needs parking and every lane's free path and distances are known
+/// (`step`: as in [`Lanes::refill`]).
+#[inline(always)]
+unsafe fn k_path_of<K: Kernel>(l: &Lanes, step: &[S16; 4]) -> Path<K::R> {
+    let (z_top, z_bot, top_sin, bot_sin) = k_surfaces::<K>(l);
+    Path { fp: K::load(&step[0]), to_scatter: K::load(&step[1]), to_top: K::load(&step[2]), to_bot: K::load(&step[3]), z_top, z_bot, top_sin, bot_sin, park: 0 }
+}
+
+/// Where the step of each lane ends, from its [`Path`] and, for a lane back from the search
+/// queue, what the search found; a search that did not settle, or a step without end, goes scalar.
+#[inline(always)]
+unsafe fn k_geometry<K: Kernel>(l: &Lanes, path: &Path<K::R>) -> Geometry {
+    let c = K::R::splat;
+    let inf = c(f64::INFINITY);
+    let t = &l.table;
+    let (fp, to_scatter, to_top, to_bot, top_sin, bot_sin) = (path.fp, path.to_scatter, path.to_top, path.to_bot, path.top_sin, path.bot_sin);
     // The nearest event: the top surface (ties with the bottom one go up), the bottom one, or the
     // scattering site; and whether the surface hit is a sinusoid.
     let nearest = |to_top: K::R, to_bot: K::R| {
@@ -455,66 +714,37 @@ unsafe fn k_geometry<K: Kernel>(l: &Lanes, xi_path: &S16) -> Geometry {
         let d = K::R::select(hit_top, to_top, K::R::select(hit_bot, to_bot, to_scatter));
         (hit_top, hit_bot, d, (hit_top & top_sin) | (hit_bot & bot_sin))
     };
+    let searched = K::mask(l.searched);
     let (hit_top, hit_bot, d, sinusoid, d_wide, normal, open);
-    if K::R::any(sinusoids) {
-        let mut exact = [K::widen(to_top), K::widen(to_bot)];
-        let (mut trig_top, mut trig_bot) = ([[F8::splat(0.0); 4]; 2], [[F8::splat(0.0); 4]; 2]);
-        let mut unsettled = [M8([0; W]); 2];
-        let ts = K::widen(to_scatter);
-        let (searching, tops, bots) = (K::halves(sinusoids), K::halves(active & top_sin), K::halves(active & bot_sin));
-        let u = [K::widen(K::load(&l.u[0])), K::widen(K::load(&l.u[1])), K::widen(uz)];
-        let (top_sheet, bot_sheet) = (lookup_sheets::<K>(t, &l.layer), lookup_sheets::<K>(t, &l.layer.wrapping_add(V16([1; L]))));
-        for h in 0..2 {
-            if !F8::any(searching[h]) {
-                continue;
-            }
-            let (p, u, ts) = ([l.pos[0].half(h), l.pos[1].half(h), l.pos[2].half(h)], [u[0].half(h), u[1].half(h), u[2].half(h)], ts.half(h));
-            let (on_top, on_bot) = (tops[h], bots[h]);
-            let (mut top, mut bot) = (exact[0].half(h), exact[1].half(h));
-            // Below the top surface (σ = −1), above the bottom one (σ = +1).
-            if F8::any(on_top & on_bot) {
-                // Some layer between two sinusoids: the top one first, then the bottom one up to it.
-                let a = K::first_crossing(&top_sheet[h], p, u, F8::splat(-1.0), ts, on_top, l.search_iterations);
-                top = F8::select(a.hit, a.t, top);
-                let b = K::first_crossing(&bot_sheet[h], p, u, F8::splat(1.0), ts.min(top), on_bot, l.search_iterations);
-                bot = F8::select(b.hit, b.t, bot);
-                unsettled[h] = a.unresolved | b.unresolved;
-                (trig_top[h], trig_bot[h]) = (a.trig, b.trig);
-            } else {
-                // At most one sinusoid per lane: one search of each lane's own, up to the plane on
-                // the other side (or the scattering site), so lanes above and below it search together.
-                let s = pick_sheet(on_top, &top_sheet[h], &bot_sheet[h]);
-                let sigma = F8::select(on_top, F8::splat(-1.0), F8::splat(1.0));
-                let found = K::first_crossing(&s, p, u, sigma, ts.min(top.min(bot)), searching[h], l.search_iterations);
-                top = F8::select(found.hit & on_top, found.t, top);
-                bot = F8::select(found.hit & !on_top, found.t, bot);
-                unsettled[h] = found.unresolved;
-                (trig_top[h], trig_bot[h]) = (found.trig, found.trig);
-            }
-            exact[0].set_half(h, top);
-            exact[1].set_half(h, bot);
-        }
+    if K::R::any(searched) {
+        let exact = [K::select_wide(searched, &l.found_top, &K::widen(to_top)), K::select_wide(searched, &l.found_bot, &K::widen(to_bot))];
         (hit_top, hit_bot, d, sinusoid) = nearest(K::narrow(&exact[0]), K::narrow(&exact[1]));
         // The move in double precision: a sinusoid's crossing exactly as searched; and the local
         // normal there from the search's sines and cosines (double precision, per half).
         let (ht, hb, on) = (K::halves(hit_top), K::halves(hit_bot), K::halves(sinusoid));
         let mut wide = K::widen(d);
         let (mut ns, mut cs) = ([D16::splat(0.0); 3], D16::splat(0.0));
+        if K::R::any(sinusoid) {
+            let u = [K::widen(K::load(&l.u[0])), K::widen(K::load(&l.u[1])), K::widen(K::load(&l.u[2]))];
+            let (top_sheet, bot_sheet) = (lookup_sheets::<K>(t, &l.layer), lookup_sheets::<K>(t, &l.layer.wrapping_add(V16([1; L]))));
+            for h in 0..2 {
+                if F8::any(on[h]) {
+                    let trig = [0, 1, 2, 3].map(|k| F8::select(ht[h], l.found_trig[0][k].half(h), l.found_trig[1][k].half(h)));
+                    let sheet = pick_sheet(ht[h], &top_sheet[h], &bot_sheet[h]);
+                    let (nh, ch) = sheet.normal_from_trig(trig, [u[0].half(h), u[1].half(h), u[2].half(h)]);
+                    for k in 0..3 {
+                        ns[k].set_half(h, nh[k]);
+                    }
+                    cs.set_half(h, ch);
+                }
+            }
+        }
         for h in 0..2 {
             wide.set_half(h, F8::select(ht[h], exact[0].half(h), F8::select(hb[h], exact[1].half(h), wide.half(h))));
-            if F8::any(on[h]) {
-                let trig = [0, 1, 2, 3].map(|k| F8::select(ht[h], trig_top[h][k], trig_bot[h][k]));
-                let sheet = pick_sheet(ht[h], &top_sheet[h], &bot_sheet[h]);
-                let (nh, ch) = sheet.normal_from_trig(trig, [u[0].half(h), u[1].half(h), u[2].half(h)]);
-                for k in 0..3 {
-                    ns[k].set_half(h, nh[k]);
-                }
-                cs.set_half(h, ch);
-            }
         }
         d_wide = wide;
         normal = K::R::any(sinusoid).then(|| ([K::store(K::narrow(&ns[0])), K::store(K::narrow(&ns[1])), K::store(K::narrow(&ns[2]))], K::store(K::narrow(&cs))));
-        open = K::join(unsettled[0], unsettled[1]);
+        open = searched & K::mask(l.found_unsettled);
     } else {
         (hit_top, hit_bot, d, sinusoid) = nearest(to_top, to_bot);
         d_wide = K::widen(d);
@@ -522,7 +752,7 @@ unsafe fn k_geometry<K: Kernel>(l: &Lanes, xi_path: &S16) -> Geometry {
         open = K::R::splat(1.0).lt(K::R::splat(0.0)); // no lane
     }
     let scalar = open | d.eq(inf);
-    let plane = K::select_wide(hit_top, &z_top, &z_bot);
+    let plane = K::select_wide(hit_top, &path.z_top, &path.z_bot);
     Geometry {
         fp: K::store(fp),
         d: K::store(d),
@@ -533,6 +763,41 @@ unsafe fn k_geometry<K: Kernel>(l: &Lanes, xi_path: &S16) -> Geometry {
         sinusoid: K::flags(sinusoid),
         scalar: K::flags(scalar),
         normal,
+    }
+}
+
+/// What [`search`] found for up to eight packets (see [`Found`]).
+struct Found8 {
+    top: F8,
+    bot: F8,
+    trig: [[F8; 4]; 2],
+    unsettled: M8,
+}
+
+/// The interface searches of up to eight packets (interface.rs): from p along u, below the top
+/// surface (`sheets[0]`, σ = −1) where `on[0]`, above the bottom one (`sheets[1]`, σ = +1) where
+/// `on[1]`, up to the scattering site `ts` or the plane on the other side (`planes`: the distances to the
+/// top and bottom planes, infinite toward a sinusoid), all in mm.
+#[inline(always)]
+unsafe fn search<K: Kernel>(sheets: [&Sheet<F8>; 2], p: [F8; 3], u: [F8; 3], ts: F8, planes: [F8; 2], on: [M8; 2], iterations: usize) -> Found8 {
+    let [mut top, mut bot] = planes;
+    let [on_top, on_bot] = on;
+    if F8::any(on_top & on_bot) {
+        // Some layer between two sinusoids: the top one first, then the bottom one up to it.
+        let a = K::first_crossing(sheets[0], p, u, F8::splat(-1.0), ts, on_top, iterations);
+        top = F8::select(a.hit, a.t, top);
+        let b = K::first_crossing(sheets[1], p, u, F8::splat(1.0), ts.min(top), on_bot, iterations);
+        bot = F8::select(b.hit, b.t, bot);
+        Found8 { top, bot, trig: [a.trig, b.trig], unsettled: a.unresolved | b.unresolved }
+    } else {
+        // At most one sinusoid per packet: one search of each packet's own, up to the plane on the
+        // other side (or the scattering site), so packets above and below it search together.
+        let s = pick_sheet(on_top, sheets[0], sheets[1]);
+        let sigma = F8::select(on_top, F8::splat(-1.0), F8::splat(1.0));
+        let found = K::first_crossing(&s, p, u, sigma, ts.min(top.min(bot)), on_top | on_bot, iterations);
+        top = F8::select(found.hit & on_top, found.t, top);
+        bot = F8::select(found.hit & !on_top, found.t, bot);
+        Found8 { top, bot, trig: [found.trig, found.trig], unsettled: found.unresolved }
     }
 }
 
@@ -711,13 +976,37 @@ unsafe fn k_commit<K: Kernel>(l: &mut Lanes, g: &Geometry, a: &Absorption, t: &T
 /// The vector part of one step (see the module docs): draw, geometry, absorption, spin, the
 /// boundary and the write-back, inlined into one function per instruction set.
 #[inline(always)]
-unsafe fn k_step<K: Kernel>(l: &mut Lanes) -> Outcome {
+unsafe fn k_step<K: Kernel>(l: &mut Lanes, photons: u64, launched: &mut u64) -> Outcome {
     let xi = k_draw(&mut l.rng);
-    let g = k_geometry::<K>(l, &xi[0]);
+    // s = −ln ξ' with ξ' = 1 − ξ in [2^−23, 1] (module docs): finite always.
+    let fresh = -ln(K::R::splat(1.0) - K::load(&xi[0]));
+    let mut path = k_path::<K>(l, fresh);
+    // Packets whose step may meet a sinusoid go to the search queue and their lanes take others
+    // (the docs of `Lanes`); a new photon may need parking in turn.
+    while path.park != 0 {
+        let mut step = [K::store(path.fp), K::store(path.to_scatter), K::store(path.to_top), K::store(path.to_bot)];
+        let (mut park, before) = (path.park, *launched);
+        while park != 0 {
+            let j = park.trailing_zeros() as usize;
+            park &= park - 1;
+            l.park::<K>(j, step[0].0[j], step[1].0[j], step[2].0[j], step[3].0[j]);
+            if let Some(v) = l.refill::<K>(j, photons, launched) {
+                for k in 0..4 {
+                    step[k].0[j] = v[k];
+                }
+            }
+        }
+        // Lanes that took ready packets have their steps already (the same values k_path would
+        // give); a new photon needs the whole computation, parking included.
+        path = if *launched == before { k_path_of::<K>(l, &step) } else { k_path::<K>(l, fresh) };
+    }
+    let g = k_geometry::<K>(l, &path);
     let a = k_absorb::<K>(l, &g.d, &xi[1]);
     let spun = if l.isotropic { k_spin_isotropic::<K>(&xi[2], &xi[3]) } else { k_spin::<K>(l, &xi[2], &xi[3]) };
     let t = k_boundary::<K>(l, &g, &spun, &xi[4]);
-    k_commit::<K>(l, &g, &a, &t, &xi[5])
+    let o = k_commit::<K>(l, &g, &a, &t, &xi[5]);
+    l.searched = N16([0; L]);
+    o
 }
 
 /// Stamps out the batch tracer for one instruction set: the lane loop, its vector step and the
@@ -760,9 +1049,8 @@ trait Kernel {
     /// Lanes widened to f64 (exactly), and f64 lanes rounded to f32.
     unsafe fn widen(x: Self::R) -> D16;
     unsafe fn narrow(x: &D16) -> Self::R;
-    /// The flags of lanes 0–7 and 8–15 as f64 lane flags, and back.
+    /// The flags of lanes 0–7 and 8–15 as f64 lane flags.
     unsafe fn halves(m: <Self::R as Real>::Mask) -> [M8; 2];
-    unsafe fn join(lo: M8, hi: M8) -> <Self::R as Real>::Mask;
     /// Per lane `a` where `m`, else `b`; and the lanes where a < b (f64 lanes).
     unsafe fn select_wide(m: <Self::R as Real>::Mask, a: &D16, b: &D16) -> D16;
     unsafe fn lt_wide(a: &D16, b: &D16) -> <Self::R as Real>::Mask;
@@ -813,10 +1101,6 @@ impl Kernel for ArrayKernel {
     #[inline(always)]
     unsafe fn halves(m: N16) -> [M8; 2] {
         [m.half(0), m.half(1)]
-    }
-    #[inline(always)]
-    unsafe fn join(lo: M8, hi: M8) -> N16 {
-        N16::from_halves(lo, hi)
     }
     #[inline(always)]
     unsafe fn select_wide(m: N16, a: &D16, b: &D16) -> D16 {
@@ -890,10 +1174,6 @@ impl Kernel for RegisterKernel {
         m.halves().map(ZMask::to_flags)
     }
     #[inline(always)]
-    unsafe fn join(lo: M8, hi: M8) -> ZMask16 {
-        ZMask16::join(ZMask::from_flags(lo), ZMask::from_flags(hi))
-    }
-    #[inline(always)]
     unsafe fn select_wide(m: ZMask16, a: &D16, b: &D16) -> D16 {
         let [lo, hi] = m.halves();
         let z = |x: &F8| unsafe { Z8::load(x) };
@@ -953,9 +1233,11 @@ unsafe fn trace_lanes<K: Kernel>(m: &Medium, roulette: Roulette, seed: u64, batc
     }
     while S16::any(lanes.active) {
         // SAFETY: the caller guarantees K's instruction set.
-        let o = unsafe { k_step::<K>(&mut lanes) };
-        lanes.finish_lanes(&o, photons, &mut launched, tally);
+        let o = unsafe { k_step::<K>(&mut lanes, photons, &mut launched) };
+        // SAFETY: as above.
+        unsafe { lanes.finish_lanes::<K>(&o, photons, &mut launched, tally) };
     }
+    debug_assert!(lanes.waiting.is_empty() && lanes.ready.is_empty());
 }
 
 #[cfg(test)]
