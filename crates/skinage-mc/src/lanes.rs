@@ -87,6 +87,8 @@ struct LayerTable {
     sheet: Sheet<Vec<f64>>,
     /// The only sinusoid, when there is one (then every lane that searches searches it).
     sole_sinusoid: Option<Sheet<f64>>,
+    /// Whether any surface is a sinusoid (else no step is ever parked).
+    any_sinusoid: bool,
 }
 
 impl LayerTable {
@@ -123,6 +125,7 @@ impl LayerTable {
                 phase_y: field(|s| s.phase_y),
             },
             sole_sinusoid: if sinusoids.len() == 1 { Some(sinusoids[0]) } else { None },
+            any_sinusoid: !sinusoids.is_empty(),
         }
     }
 }
@@ -664,6 +667,9 @@ unsafe fn k_path<K: Kernel>(l: &Lanes, fresh: K::R) -> Path<K::R> {
     let to_plane = (K::narrow(&dz) / uz).max(c(0.0));
     let to_top = K::R::select(up & !top_sin, to_plane, inf);
     let to_bot = K::R::select(down & !bot_sin, to_plane, inf);
+    if !t.any_sinusoid {
+        return Path { fp, to_scatter, to_top, to_bot, z_top, z_bot, top_sin, bot_sin, park: 0 };
+    }
     // Steps that may meet a sinusoid's band [z̄ − A, z̄ + A] before the scattering site or the
     // plane: the step's depth range in single precision, widened by a margin far above its
     // rounding (1e-5 mm plus 1e-6 of the depths), so that a step said to miss the band certainly
