@@ -39,6 +39,8 @@
 use crate::fastmath::{cos_sin_turn, ln, ln_1p, ln_1p_near_zero, one_minus_exp_neg, LN_1P_NEAR_ZERO_MIN};
 use crate::fresnel::reflectance_cos;
 #[cfg(target_arch = "x86_64")]
+use crate::avx2::{YMask, YMask16, Y16, Y8};
+#[cfg(target_arch = "x86_64")]
 use crate::avx512::{ZMask, ZMask16, Z16, Z8};
 use crate::interface::{Search, Sheet, Surface};
 use crate::medium::Medium;
@@ -712,19 +714,11 @@ unsafe fn k_geometry<K: Kernel>(l: &Lanes, path: &Path<K::R>) -> Geometry {
     let inf = c(f64::INFINITY);
     let t = &l.table;
     let (fp, to_scatter, to_top, to_bot, top_sin, bot_sin) = (path.fp, path.to_scatter, path.to_top, path.to_bot, path.top_sin, path.bot_sin);
-    // The nearest event: the top surface (ties with the bottom one go up), the bottom one, or the
-    // scattering site; and whether the surface hit is a sinusoid.
-    let nearest = |to_top: K::R, to_bot: K::R| {
-        let hit_top = to_top.lt(to_scatter) & to_top.le(to_bot);
-        let hit_bot = to_bot.lt(to_scatter) & to_bot.lt(to_top);
-        let d = K::R::select(hit_top, to_top, K::R::select(hit_bot, to_bot, to_scatter));
-        (hit_top, hit_bot, d, (hit_top & top_sin) | (hit_bot & bot_sin))
-    };
     let searched = K::mask(l.searched);
     let (hit_top, hit_bot, d, sinusoid, d_wide, normal, open);
     if K::R::any(searched) {
         let exact = [K::select_wide(searched, &l.found_top, &K::widen(to_top)), K::select_wide(searched, &l.found_bot, &K::widen(to_bot))];
-        (hit_top, hit_bot, d, sinusoid) = nearest(K::narrow(&exact[0]), K::narrow(&exact[1]));
+        (hit_top, hit_bot, d, sinusoid) = nearest(K::narrow(&exact[0]), K::narrow(&exact[1]), to_scatter, top_sin, bot_sin);
         // The move in double precision: a sinusoid's crossing exactly as searched; and the local
         // normal there from the search's sines and cosines (double precision, per half).
         let (ht, hb, on) = (K::halves(hit_top), K::halves(hit_bot), K::halves(sinusoid));
@@ -752,7 +746,7 @@ unsafe fn k_geometry<K: Kernel>(l: &Lanes, path: &Path<K::R>) -> Geometry {
         normal = K::R::any(sinusoid).then(|| ([K::store(K::narrow(&ns[0])), K::store(K::narrow(&ns[1])), K::store(K::narrow(&ns[2]))], K::store(K::narrow(&cs))));
         open = searched & K::mask(l.found_unsettled);
     } else {
-        (hit_top, hit_bot, d, sinusoid) = nearest(to_top, to_bot);
+        (hit_top, hit_bot, d, sinusoid) = nearest(to_top, to_bot, to_scatter, top_sin, bot_sin);
         d_wide = K::widen(d);
         normal = None;
         open = K::R::splat(1.0).lt(K::R::splat(0.0)); // no lane
@@ -770,6 +764,18 @@ unsafe fn k_geometry<K: Kernel>(l: &Lanes, path: &Path<K::R>) -> Geometry {
         scalar: K::flags(scalar),
         normal,
     }
+}
+
+/// The nearest event of a step: the top surface (ties with the bottom one go up), the bottom one,
+/// or the scattering site; the distance to it; and whether the surface hit is a sinusoid. (A
+/// function, not a closure: closures called twice are compiled out of line, and the register
+/// kernels' operations are then calls.)
+#[inline(always)]
+fn nearest<R: Real>(to_top: R, to_bot: R, to_scatter: R, top_sin: R::Mask, bot_sin: R::Mask) -> (R::Mask, R::Mask, R, R::Mask) {
+    let hit_top = to_top.lt(to_scatter) & to_top.le(to_bot);
+    let hit_bot = to_bot.lt(to_scatter) & to_bot.lt(to_top);
+    let d = R::select(hit_top, to_top, R::select(hit_bot, to_bot, to_scatter));
+    (hit_top, hit_bot, d, (hit_top & top_sin) | (hit_bot & bot_sin))
 }
 
 /// What [`search`] found for up to eight packets (see [`Found`]).
@@ -1034,7 +1040,7 @@ macro_rules! tracer_for {
 #[cfg(target_arch = "x86_64")]
 tracer_for!(avx512, RegisterKernel, "avx512f,avx512dq,avx512vl,avx2,fma");
 #[cfg(target_arch = "x86_64")]
-tracer_for!(avx2, ArrayKernel, "avx2,fma");
+tracer_for!(avx2, PairKernel, "avx2,fma");
 tracer_for!(portable, ArrayKernel);
 
 /// How a tracer computes: its single-precision lanes `R` (the step's elementary functions, spin
@@ -1122,82 +1128,100 @@ impl Kernel for ArrayKernel {
     }
 }
 
-/// The same operations on AVX-512 registers (avx512.rs): the array forms of these formulas are
-/// compiled into mixed 128/256/512-bit code, these into 512-bit code only.
-#[cfg(target_arch = "x86_64")]
-struct RegisterKernel;
+/// The same operations on registers: the array forms of these formulas are compiled into code
+/// split into narrower pieces, these into whole-register code. One kernel per register set:
+/// `$z16`/`$z8` lanes of f32/f64 with flags `$m16`/`$m8` (avx512.rs, avx2.rs).
+macro_rules! register_kernel {
+    ($(#[$doc:meta])* $kernel:ident, $z16:ident, $z8:ident, $m16:ident, $m8:ident) => {
+        $(#[$doc])*
+        #[cfg(target_arch = "x86_64")]
+        struct $kernel;
 
-#[cfg(target_arch = "x86_64")]
-impl Kernel for RegisterKernel {
-    type R = Z16;
-    // SAFETY (all): the caller guarantees AVX-512F/DQ (this kernel runs in the AVX-512 tracer only).
-    #[inline(always)]
-    unsafe fn load(x: &S16) -> Z16 {
-        unsafe { Z16::load(x) }
-    }
-    #[inline(always)]
-    unsafe fn store(x: Z16) -> S16 {
-        x.store()
-    }
-    #[inline(always)]
-    unsafe fn mask(m: N16) -> ZMask16 {
-        ZMask16::from_flags(m)
-    }
-    #[inline(always)]
-    unsafe fn flags(m: ZMask16) -> N16 {
-        m.to_flags()
-    }
-    #[inline(always)]
-    unsafe fn bits(m: ZMask16) -> u32 {
-        m.bits()
-    }
-    #[inline(always)]
-    unsafe fn lookup(table: &[f32], index: &V16) -> Z16 {
-        // Sixteen entries: one permutation; more: element by element.
-        match <&[f32; L]>::try_from(table) {
-            Ok(t) => Z16::permute(t, index),
-            Err(_) => unsafe { Z16::load(&ArrayKernel::lookup(table, index)) },
+        #[cfg(target_arch = "x86_64")]
+        impl Kernel for $kernel {
+            type R = $z16;
+            // SAFETY (all): the caller guarantees the kernel's instruction set (it runs in its tracer only).
+            #[inline(always)]
+            unsafe fn load(x: &S16) -> $z16 {
+                unsafe { $z16::load(x) }
+            }
+            #[inline(always)]
+            unsafe fn store(x: $z16) -> S16 {
+                x.store()
+            }
+            #[inline(always)]
+            unsafe fn mask(m: N16) -> $m16 {
+                $m16::from_flags(m)
+            }
+            #[inline(always)]
+            unsafe fn flags(m: $m16) -> N16 {
+                m.to_flags()
+            }
+            #[inline(always)]
+            unsafe fn bits(m: $m16) -> u32 {
+                m.bits()
+            }
+            #[inline(always)]
+            unsafe fn lookup(table: &[f32], index: &V16) -> $z16 {
+                // Sixteen entries: in-register permutation; more: element by element.
+                match <&[f32; L]>::try_from(table) {
+                    Ok(t) => $z16::permute(t, index),
+                    Err(_) => unsafe { $z16::load(&ArrayKernel::lookup(table, index)) },
+                }
+            }
+            #[inline(always)]
+            unsafe fn lookup_wide(table: &[f64], index: &V16) -> D16 {
+                match <&[f64; L]>::try_from(table) {
+                    Ok(t) => $z8::permute(t, index),
+                    Err(_) => unsafe { ArrayKernel::lookup_wide(table, index) },
+                }
+            }
+            #[inline(always)]
+            unsafe fn widen(x: $z16) -> D16 {
+                let [lo, hi] = x.widen();
+                D16::from_halves(lo.store(), hi.store())
+            }
+            #[inline(always)]
+            unsafe fn narrow(x: &D16) -> $z16 {
+                unsafe { $z16::narrow($z8::load(&x.half(0)), $z8::load(&x.half(1))) }
+            }
+            #[inline(always)]
+            unsafe fn halves(m: $m16) -> [M8; 2] {
+                let [lo, hi] = m.halves();
+                [lo.to_flags(), hi.to_flags()] // (no array map: its closure is compiled out of line)
+            }
+            #[inline(always)]
+            unsafe fn select_wide(m: $m16, a: &D16, b: &D16) -> D16 {
+                let [lo, hi] = m.halves();
+                let z = |x: &F8| unsafe { $z8::load(x) };
+                D16::from_halves($z8::select(lo, z(&a.half(0)), z(&b.half(0))).store(), $z8::select(hi, z(&a.half(1)), z(&b.half(1))).store())
+            }
+            #[inline(always)]
+            unsafe fn lt_wide(a: &D16, b: &D16) -> $m16 {
+                let z = |x: &F8| unsafe { $z8::load(x) };
+                $m16::join(z(&a.half(0)).lt(z(&b.half(0))), z(&a.half(1)).lt(z(&b.half(1))))
+            }
+            #[inline(always)]
+            unsafe fn first_crossing(s: &Sheet<F8>, p: [F8; 3], u: [F8; 3], sigma: F8, t_max: F8, search: M8, iterations: usize) -> Search<F8> {
+                let z = |x: F8| unsafe { $z8::load(&x) };
+                let sheet = Sheet { z_mean: z(s.z_mean), amplitude: z(s.amplitude), kx: z(s.kx), ky: z(s.ky), phase_x: z(s.phase_x), phase_y: z(s.phase_y) };
+                let (p, u) = ([z(p[0]), z(p[1]), z(p[2])], [z(u[0]), z(u[1]), z(u[2])]);
+                let r = sheet.first_crossing(p, u, z(sigma), z(t_max), $m8::from_flags(search), iterations);
+                let trig = [r.trig[0].store(), r.trig[1].store(), r.trig[2].store(), r.trig[3].store()];
+                Search { t: r.t.store(), hit: r.hit.to_flags(), unresolved: r.unresolved.to_flags(), trig }
+            }
         }
-    }
-    #[inline(always)]
-    unsafe fn lookup_wide(table: &[f64], index: &V16) -> D16 {
-        match <&[f64; L]>::try_from(table) {
-            Ok(t) => Z8::permute(t, index),
-            Err(_) => unsafe { ArrayKernel::lookup_wide(table, index) },
-        }
-    }
-    #[inline(always)]
-    unsafe fn widen(x: Z16) -> D16 {
-        let [lo, hi] = x.widen();
-        D16::from_halves(lo.store(), hi.store())
-    }
-    #[inline(always)]
-    unsafe fn narrow(x: &D16) -> Z16 {
-        unsafe { Z16::narrow(Z8::load(&x.half(0)), Z8::load(&x.half(1))) }
-    }
-    #[inline(always)]
-    unsafe fn halves(m: ZMask16) -> [M8; 2] {
-        m.halves().map(ZMask::to_flags)
-    }
-    #[inline(always)]
-    unsafe fn select_wide(m: ZMask16, a: &D16, b: &D16) -> D16 {
-        let [lo, hi] = m.halves();
-        let z = |x: &F8| unsafe { Z8::load(x) };
-        D16::from_halves(Z8::select(lo, z(&a.half(0)), z(&b.half(0))).store(), Z8::select(hi, z(&a.half(1)), z(&b.half(1))).store())
-    }
-    #[inline(always)]
-    unsafe fn lt_wide(a: &D16, b: &D16) -> ZMask16 {
-        let z = |x: &F8| unsafe { Z8::load(x) };
-        ZMask16::join(z(&a.half(0)).lt(z(&b.half(0))), z(&a.half(1)).lt(z(&b.half(1))))
-    }
-    #[inline(always)]
-    unsafe fn first_crossing(s: &Sheet<F8>, p: [F8; 3], u: [F8; 3], sigma: F8, t_max: F8, search: M8, iterations: usize) -> Search<F8> {
-        let z = |x: F8| unsafe { Z8::load(&x) };
-        let sheet = Sheet { z_mean: z(s.z_mean), amplitude: z(s.amplitude), kx: z(s.kx), ky: z(s.ky), phase_x: z(s.phase_x), phase_y: z(s.phase_y) };
-        let r = sheet.first_crossing(p.map(z), u.map(z), z(sigma), z(t_max), ZMask::from_flags(search), iterations);
-        Search { t: r.t.store(), hit: r.hit.to_flags(), unresolved: r.unresolved.to_flags(), trig: r.trig.map(Z8::store) }
-    }
+    };
 }
+
+register_kernel!(
+    /// AVX-512 registers (avx512.rs): sixteen f32 lanes in one register, flags in mask registers.
+    RegisterKernel, Z16, Z8, ZMask16, ZMask
+);
+register_kernel!(
+    /// Pairs of AVX2 registers (avx2.rs): sixteen f32 lanes in two, flags as all-ones lanes.
+    PairKernel, Y16, Y8, YMask16, YMask
+);
 
 /// Traces `photons` photons of batch `batch` through the lanes, into `tally`, with the widest
 /// instruction set the processor has.

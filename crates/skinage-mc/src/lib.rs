@@ -28,6 +28,8 @@ compile_error!(
 );
 
 #[cfg(target_arch = "x86_64")]
+mod avx2;
+#[cfg(target_arch = "x86_64")]
 mod avx512;
 pub mod config;
 pub mod error;
