@@ -37,7 +37,11 @@ from skinage.transport import Corrugation, Grid, Layer, Stack, run  # noqa: E402
 
 MCML_QUOTED = 2.0e5  # photons/s on one core, issue 3 "Speed"
 # MCML 1.2.2 measured on one core (photons/s, best of 3 runs of 1e6 photons) on the machines we ran on.
-MCML_MEASURED = {"2-core AMD EPYC Zen 4, 3.6 GHz": 1.65e5, "2-core Intel Xeon (Skylake-SP class), 2.0 GHz": 7.4e4}
+MCML_MEASURED = {
+    "2-core AMD EPYC Zen 4, 3.6 GHz": 1.65e5,
+    "2-core Intel Xeon (Skylake-SP class), 2.0 GHz": 7.4e4,
+    "2-core AMD EPYC Zen 3 (family 25 model 1, no AVX-512)": 1.32e5,
+}
 REQUIRED = {1: 1.0e6, 2: 1.9e6}  # photons/s, issue 3 "Speed": 5x and 9.5x MCML_QUOTED
 GRID = Grid(dz_mm=0.01, nz=800, dr_mm=0.01, nr=200, na=1)
 LAYERS = [
