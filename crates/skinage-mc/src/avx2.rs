@@ -15,9 +15,10 @@
 //! in from the array forms, is `unsafe` to mark that contract.
 
 use std::arch::x86_64::*;
-use std::ops::{Add, BitAnd, BitOr, Div, Mul, Neg, Not, Shl, Shr, Sub};
+use std::ops::{Add, BitAnd, BitOr, BitXor, Div, Mul, Neg, Not, Shl, Shr, Sub};
 
-use crate::simd::{Format, Real, D16, DOUBLE, F8, L, M8, N16, S16, SINGLE, V16, W};
+use crate::rng::{next, unit, Word};
+use crate::simd::{Format, Real, D16, DOUBLE, F8, L, M8, N16, S16, SINGLE, U8, V16, W};
 
 const _: () = assert!(W == 8 && L == 16, "a Y8 holds eight f64 lanes, a Y16 sixteen f32 lanes");
 
@@ -419,6 +420,120 @@ impl YMask16 {
             ])
         }
     }
+}
+
+/// Eight u64 lanes, a generator word of eight streams (rng.rs), in two AVX2 registers: the array
+/// form's rotations were compiled into scalar code (AVX2 has no vector rotation), these into
+/// shifts.
+#[derive(Clone, Copy, Debug)]
+pub struct Q8([__m256i; 2]);
+
+impl Q8 {
+    /// # Safety
+    /// The processor must have AVX2.
+    #[inline(always)]
+    unsafe fn load(x: &U8) -> Q8 {
+        unsafe { Q8([_mm256_loadu_si256(x.0.as_ptr().cast()), _mm256_loadu_si256(x.0[4..].as_ptr().cast())]) }
+    }
+
+    #[inline(always)]
+    fn store(self, x: &mut U8) {
+        // SAFETY: as above (module docs).
+        unsafe {
+            _mm256_storeu_si256(x.0.as_mut_ptr().cast(), self.0[0]);
+            _mm256_storeu_si256(x.0[4..].as_mut_ptr().cast(), self.0[1]);
+        }
+    }
+}
+
+impl BitXor for Q8 {
+    type Output = Q8;
+    #[inline(always)]
+    fn bitxor(self, o: Q8) -> Q8 {
+        // SAFETY: as above.
+        unsafe { Q8([_mm256_xor_si256(self.0[0], o.0[0]), _mm256_xor_si256(self.0[1], o.0[1])]) }
+    }
+}
+
+impl Shl<u32> for Q8 {
+    type Output = Q8;
+    #[inline(always)]
+    fn shl(self, k: u32) -> Q8 {
+        // SAFETY: as above.
+        unsafe {
+            let k = _mm_cvtsi32_si128(k as i32);
+            Q8([_mm256_sll_epi64(self.0[0], k), _mm256_sll_epi64(self.0[1], k)])
+        }
+    }
+}
+
+impl Word for Q8 {
+    #[inline(always)]
+    fn wrapping_add(self, o: Q8) -> Q8 {
+        // SAFETY: as above.
+        unsafe { Q8([_mm256_add_epi64(self.0[0], o.0[0]), _mm256_add_epi64(self.0[1], o.0[1])]) }
+    }
+    #[inline(always)]
+    fn rotate_left(self, k: u32) -> Q8 {
+        // (x << k) | (x >> (64 − k)) for 0 < k < 64. SAFETY: as above.
+        unsafe {
+            let (l, r) = (_mm_cvtsi32_si128(k as i32), _mm_cvtsi32_si128(64 - k as i32));
+            let [a, b] = self.0;
+            Q8([_mm256_or_si256(_mm256_sll_epi64(a, l), _mm256_srl_epi64(a, r)), _mm256_or_si256(_mm256_sll_epi64(b, l), _mm256_srl_epi64(b, r))])
+        }
+    }
+}
+
+/// Three generator steps of eight streams (state `s`, written back).
+#[inline(always)]
+unsafe fn three_draws(s: &mut [U8; 4]) -> [Q8; 3] {
+    // SAFETY: the caller has AVX2.
+    let mut q = unsafe { [Q8::load(&s[0]), Q8::load(&s[1]), Q8::load(&s[2]), Q8::load(&s[3])] };
+    let out = [next(&mut q), next(&mut q), next(&mut q)];
+    for k in 0..4 {
+        q[k].store(&mut s[k]);
+    }
+    out
+}
+
+/// The low (`upper` false) or high 32-bit halves of the words of streams 0–7 (`lo`) and 8–15
+/// (`hi`), as sixteen lanes: [`V16::from_words`] in registers.
+#[inline(always)]
+unsafe fn halves_of_words(lo: Q8, hi: Q8, upper: bool) -> YBits16 {
+    // SAFETY: the caller has AVX2.
+    unsafe {
+        let split = _mm256_setr_epi32(0, 2, 4, 6, 1, 3, 5, 7); // low halves to the low 128 bits
+        let p = [
+            _mm256_permutevar8x32_epi32(lo.0[0], split),
+            _mm256_permutevar8x32_epi32(lo.0[1], split),
+            _mm256_permutevar8x32_epi32(hi.0[0], split),
+            _mm256_permutevar8x32_epi32(hi.0[1], split),
+        ];
+        if upper {
+            YBits16([_mm256_permute2x128_si256::<0x31>(p[0], p[1]), _mm256_permute2x128_si256::<0x31>(p[2], p[3])])
+        } else {
+            YBits16([_mm256_permute2x128_si256::<0x20>(p[0], p[1]), _mm256_permute2x128_si256::<0x20>(p[2], p[3])])
+        }
+    }
+}
+
+/// The six uniforms per lane of a step, as lanes.rs's `k_draw` (the same bits), in registers.
+///
+/// # Safety
+/// The processor must have AVX2 and FMA.
+#[inline(always)]
+pub unsafe fn draw(rng: &mut [[U8; 4]; 2]) -> [S16; 6] {
+    let mut xi = [S16([0.0; L]); 6];
+    // SAFETY: the caller has AVX2.
+    let (lo, hi) = unsafe { (three_draws(&mut rng[0]), three_draws(&mut rng[1])) };
+    for k in 0..3 {
+        // SAFETY: as above.
+        unsafe {
+            xi[2 * k] = unit::<Y16>(halves_of_words(lo[k], hi[k], false)).store();
+            xi[2 * k + 1] = unit::<Y16>(halves_of_words(lo[k], hi[k], true)).store();
+        }
+    }
+    xi
 }
 
 #[cfg(test)]

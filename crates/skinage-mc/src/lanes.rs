@@ -989,7 +989,7 @@ unsafe fn k_commit<K: Kernel>(l: &mut Lanes, g: &Geometry, a: &Absorption, t: &T
 /// boundary and the write-back, inlined into one function per instruction set.
 #[inline(always)]
 unsafe fn k_step<K: Kernel>(l: &mut Lanes, photons: u64, launched: &mut u64) -> Outcome {
-    let xi = k_draw(&mut l.rng);
+    let xi = K::draw(&mut l.rng);
     // s = −ln ξ' with ξ' = 1 − ξ in [2^−23, 1] (module docs): finite always.
     let fresh = -ln(K::R::splat(1.0) - K::load(&xi[0]));
     let mut path = k_path::<K>(l, fresh);
@@ -1067,6 +1067,11 @@ trait Kernel {
     unsafe fn select_wide(m: <Self::R as Real>::Mask, a: &D16, b: &D16) -> D16;
     unsafe fn lt_wide(a: &D16, b: &D16) -> <Self::R as Real>::Mask;
     unsafe fn first_crossing(s: &Sheet<F8>, p: [F8; 3], u: [F8; 3], sigma: F8, t_max: F8, search: M8, iterations: usize) -> Search<F8>;
+    /// The six uniforms per lane of a step ([`k_draw`], the same bits).
+    #[inline(always)]
+    unsafe fn draw(rng: &mut [[U8; 4]; 2]) -> [S16; 6] {
+        k_draw(rng)
+    }
 }
 
 /// The array forms `S16` and `F8`, for any instruction set.
@@ -1132,7 +1137,7 @@ impl Kernel for ArrayKernel {
 /// split into narrower pieces, these into whole-register code. One kernel per register set:
 /// `$z16`/`$z8` lanes of f32/f64 with flags `$m16`/`$m8` (avx512.rs, avx2.rs).
 macro_rules! register_kernel {
-    ($(#[$doc:meta])* $kernel:ident, $z16:ident, $z8:ident, $m16:ident, $m8:ident) => {
+    ($(#[$doc:meta])* $kernel:ident, $z16:ident, $z8:ident, $m16:ident, $m8:ident $(, draw = $draw:path)?) => {
         $(#[$doc])*
         #[cfg(target_arch = "x86_64")]
         struct $kernel;
@@ -1210,6 +1215,12 @@ macro_rules! register_kernel {
                 let trig = [r.trig[0].store(), r.trig[1].store(), r.trig[2].store(), r.trig[3].store()];
                 Search { t: r.t.store(), hit: r.hit.to_flags(), unresolved: r.unresolved.to_flags(), trig }
             }
+            $(
+                #[inline(always)]
+                unsafe fn draw(rng: &mut [[U8; 4]; 2]) -> [S16; 6] {
+                    unsafe { $draw(rng) }
+                }
+            )?
         }
     };
 }
@@ -1220,7 +1231,8 @@ register_kernel!(
 );
 register_kernel!(
     /// Pairs of AVX2 registers (avx2.rs): sixteen f32 lanes in two, flags as all-ones lanes.
-    PairKernel, Y16, Y8, YMask16, YMask
+    /// Its random numbers too (the array form's rotations were compiled into scalar code).
+    PairKernel, Y16, Y8, YMask16, YMask, draw = crate::avx2::draw
 );
 
 /// Traces `photons` photons of batch `batch` through the lanes, into `tally`, with the widest
