@@ -936,21 +936,36 @@ unsafe fn k_commit<K: Kernel>(l: &mut Lanes, g: &Geometry, a: &Absorption, t: &T
     // A survivor's weight is divided by the chance in finish_rare (rare: no vector division).
     let gain = w * D16::splat(1.0 / chance - 1.0);
     let roulette = K::select_wide(low, &K::select_wide(survives, &gain, &(zero - w)), &zero);
-    // The move, in double precision; a packet reaching a plane is put exactly on it.
+    // The move, in double precision; a packet reaching a plane is put exactly on it. Scalar lanes
+    // keep their state (the scalar tracer takes it from there): every lane is written and the rare
+    // scalar ones are put back one by one, because a blend stored over its own source is compiled
+    // into masked stores, which are slow on some processors (AMD Zen 3, the AVX2 tracer).
+    let keep = K::bits(scalar);
+    let kept = if keep != 0 { Some((l.pos, l.u, l.w)) } else { None };
     let on_plane = hit & !K::mask(g.sinusoid);
     macro_rules! commit {
         ($($k:literal)*) => {$(
-            let uk = K::load(&l.u[$k]);
-            let mut moved = l.pos[$k] + K::widen(uk) * g.d_wide;
+            let mut moved = l.pos[$k] + K::widen(K::load(&l.u[$k])) * g.d_wide;
             if $k == 2 {
                 moved = K::select_wide(on_plane, &g.plane, &moved);
             }
-            l.pos[$k] = K::select_wide(scalar, &l.pos[$k], &moved);
-            l.u[$k] = K::store(K::R::select(scalar, uk, K::load(&t.u[$k])));
+            l.pos[$k] = moved;
+            l.u[$k] = t.u[$k];
         )*};
     }
     commit!(0 1 2);
-    l.w = K::select_wide(scalar, &l.w, &w);
+    l.w = w;
+    if let Some((pos, u, w)) = kept {
+        let mut rest = keep;
+        while rest != 0 {
+            let j = rest.trailing_zeros() as usize;
+            rest &= rest - 1;
+            for k in 0..3 {
+                (l.pos[k].0[j], l.u[k].0[j]) = (pos[k].0[j], u[k].0[j]);
+            }
+            l.w.0[j] = w.0[j];
+        }
+    }
     let (fp, d) = (K::load(&g.fp), K::load(&g.d));
     let carried = (fp - d * K::lookup(&l.table.mu_s, &l.layer)).max(c(0.0));
     l.free_path = K::store(K::R::select(scalar, fp, K::R::select(hit, carried, c(0.0))));
