@@ -344,6 +344,17 @@ impl Y16 {
         }
     }
 
+    /// Per lane, entry `index` of an eight-entry table (the low three bits of each index).
+    #[inline(always)]
+    pub fn permute8(table: &[f32; W], index: &V16) -> Y16 {
+        // SAFETY: as above; the loads read within `table` and `index`.
+        unsafe {
+            let t = _mm256_loadu_ps(table.as_ptr());
+            let (i0, i1) = (_mm256_loadu_si256(index.0.as_ptr().cast()), _mm256_loadu_si256(index.0[W..].as_ptr().cast()));
+            Y16([_mm256_permutevar8x32_ps(t, i0), _mm256_permutevar8x32_ps(t, i1)])
+        }
+    }
+
     /// The lanes widened to f64 (exactly): lanes 0–7 and 8–15.
     #[inline(always)]
     pub fn widen(self) -> [Y8; 2] {
@@ -382,6 +393,29 @@ impl Y8 {
             for q in 0..4 {
                 let i = _mm_and_si128(_mm_loadu_si128(index.0[4 * q..].as_ptr().cast()), low4);
                 _mm256_storeu_pd(r.0[4 * q..].as_mut_ptr(), _mm256_i32gather_pd::<8>(table.as_ptr(), i));
+            }
+        }
+        r
+    }
+}
+
+impl Y8 {
+    /// Per lane of sixteen, entry `index` of an eight-entry table (the low three bits of each
+    /// index): per four lanes, the two 32-bit words of entry k & 3 from each half of the table by
+    /// one permutation, and a blend on bit 2.
+    #[inline(always)]
+    pub fn permute8(table: &[f64; W], index: &V16) -> D16 {
+        let mut r = D16([0.0; L]);
+        // SAFETY: as above; the loads and stores stay within `table`, `index` and `r`.
+        unsafe {
+            let (lo, hi) = (_mm256_castpd_ps(_mm256_loadu_pd(table.as_ptr())), _mm256_castpd_ps(_mm256_loadu_pd(table[4..].as_ptr())));
+            for q in 0..4 {
+                let i = _mm256_cvtepu32_epi64(_mm_loadu_si128(index.0[4 * q..].as_ptr().cast()));
+                let low_word = _mm256_slli_epi64::<1>(_mm256_and_si256(i, _mm256_set1_epi64x(3)));
+                let words = _mm256_or_si256(low_word, _mm256_slli_epi64::<32>(_mm256_add_epi64(low_word, _mm256_set1_epi64x(1))));
+                let (a, b) = (_mm256_permutevar8x32_ps(lo, words), _mm256_permutevar8x32_ps(hi, words));
+                let upper = _mm256_castsi256_pd(_mm256_slli_epi64::<61>(i));
+                _mm256_storeu_pd(r.0[4 * q..].as_mut_ptr(), _mm256_blendv_pd(_mm256_castps_pd(a), _mm256_castps_pd(b), upper));
             }
         }
         r
@@ -572,6 +606,10 @@ mod tests {
         assert_eq!([mlo.to_flags(), mhi.to_flags()], [a.lt(b).half(0), a.lt(b).half(1)]);
         assert_eq!(YMask16::join(mlo, mhi).to_flags(), a.lt(b));
         assert_eq!(wide_bits(Y8::permute(&wide, &index)), wide_bits(D16(index.0.map(|i| wide[i as usize]))));
+        let index8 = V16(index.0.map(|i| i % 8));
+        let (table8, wide8): ([f32; W], [f64; W]) = (std::array::from_fn(|i| table[i]), std::array::from_fn(|i| wide[i]));
+        assert_eq!(bits(Y16::permute8(&table8, &index8).store()), bits(S16(index8.0.map(|i| table8[i as usize]))));
+        assert_eq!(wide_bits(Y8::permute8(&wide8, &index8)), wide_bits(D16(index8.0.map(|i| wide8[i as usize]))));
         let r = Y16::from_bits((ya.to_bits() << 3) | (yb.to_bits() >> 5) & Y16::bits_splat(0xffff));
         assert_eq!(bits(r.store()), bits(S16::from_bits((a.to_bits() << 3) | (b.to_bits() >> 5) & S16::bits_splat(0xffff))));
     }

@@ -280,6 +280,13 @@ impl Z16 {
         unsafe { Z16(_mm512_permutexvar_ps(_mm512_loadu_si512(index.0.as_ptr().cast()), _mm512_loadu_ps(table.as_ptr()))) }
     }
 
+    /// Per lane, entry `index` of an eight-entry table (indices below 8).
+    #[inline(always)]
+    pub fn permute8(table: &[f32; W], index: &V16) -> Z16 {
+        // SAFETY: as above (the table zero-extended to sixteen entries).
+        unsafe { Z16(_mm512_permutexvar_ps(_mm512_loadu_si512(index.0.as_ptr().cast()), _mm512_zextps256_ps512(_mm256_loadu_ps(table.as_ptr())))) }
+    }
+
     /// The lanes widened to f64 (exactly): lanes 0–7 and 8–15.
     #[inline(always)]
     pub fn widen(self) -> [Z8; 2] {
@@ -305,6 +312,19 @@ impl Z8 {
             let i = _mm512_loadu_si512(index.0.as_ptr().cast());
             let half = |k: __m256i| Z8(_mm512_permutex2var_pd(lo, _mm512_cvtepu32_epi64(k), hi)).store();
             D16::from_halves(half(_mm512_castsi512_si256(i)), half(_mm512_extracti64x4_epi64::<1>(i)))
+        }
+    }
+
+    /// Per lane of sixteen, entry `index` of an eight-entry table (the low three bits of each index).
+    #[inline(always)]
+    pub fn permute8(table: &[f64; W], index: &V16) -> D16 {
+        // SAFETY: as above.
+        unsafe {
+            let t = _mm512_loadu_pd(table.as_ptr());
+            let i = _mm512_loadu_si512(index.0.as_ptr().cast());
+            let lo = Z8(_mm512_permutexvar_pd(_mm512_cvtepu32_epi64(_mm512_castsi512_si256(i)), t)).store();
+            let hi = Z8(_mm512_permutexvar_pd(_mm512_cvtepu32_epi64(_mm512_extracti64x4_epi64::<1>(i)), t)).store();
+            D16::from_halves(lo, hi)
         }
     }
 }

@@ -132,9 +132,10 @@ impl LayerTable {
     }
 }
 
-/// `v` padded with zeros to at least `L` entries.
+/// `v` padded with zeros to `W` = 8 entries when it has at most eight (a table the register
+/// kernels look up with one permutation per register), else to at least `L` = 16.
 fn padded<T: Copy + Default>(mut v: Vec<T>) -> Vec<T> {
-    v.resize(v.len().max(L), T::default());
+    v.resize(if v.len() <= W { W } else { v.len().max(L) }, T::default());
     v
 }
 
@@ -1183,17 +1184,23 @@ macro_rules! register_kernel {
             }
             #[inline(always)]
             unsafe fn lookup(table: &[f32], index: &V16) -> $z16 {
-                // Sixteen entries: in-register permutation; more: element by element.
-                match <&[f32; L]>::try_from(table) {
-                    Ok(t) => $z16::permute(t, index),
-                    Err(_) => unsafe { $z16::load(&ArrayKernel::lookup(table, index)) },
+                // Eight or sixteen entries: in-register permutation; more: element by element.
+                if let Ok(t) = <&[f32; W]>::try_from(table) {
+                    $z16::permute8(t, index)
+                } else if let Ok(t) = <&[f32; L]>::try_from(table) {
+                    $z16::permute(t, index)
+                } else {
+                    unsafe { $z16::load(&ArrayKernel::lookup(table, index)) }
                 }
             }
             #[inline(always)]
             unsafe fn lookup_wide(table: &[f64], index: &V16) -> D16 {
-                match <&[f64; L]>::try_from(table) {
-                    Ok(t) => $z8::permute(t, index),
-                    Err(_) => unsafe { ArrayKernel::lookup_wide(table, index) },
+                if let Ok(t) = <&[f64; W]>::try_from(table) {
+                    $z8::permute8(t, index)
+                } else if let Ok(t) = <&[f64; L]>::try_from(table) {
+                    $z8::permute(t, index)
+                } else {
+                    unsafe { ArrayKernel::lookup_wide(table, index) }
                 }
             }
             #[inline(always)]
@@ -1346,24 +1353,37 @@ mod tests {
         // The module's determinism contract, on the corrugated stack (planes, the array-form and
         // the register-form root search, the scalar tracer): one batch through each tracer this
         // processor can run, every tally compared bit for bit. A build that miscompiles one of
-        // them (docs/transport.md, build note) fails here.
-        let m = skin_with_junction();
-        let run = |trace: unsafe fn(&Medium, Roulette, u64, u64, u64, usize, &mut Tally)| {
-            let mut t = Tally::new(GRID, m.n_layers(), true, false);
-            // SAFETY: each tracer is called below only where the processor has its features.
-            unsafe { trace(&m, ROULETTE, 5, 0, 20_000, LANE_SEARCH_ITERATIONS, &mut t) };
-            t.to_result(m.r_specular)
-        };
-        let reference = run(portable::trace);
-        assert!(reference.r_diffuse > 0.25 && reference.photons == 20_000);
-        #[cfg(target_arch = "x86_64")]
-        {
-            use std::arch::is_x86_feature_detected as has;
-            if has!("avx2") && has!("fma") {
-                assert_eq!(run(avx2::trace), reference, "AVX2 tracer");
-            }
-            if has!("avx512f") && has!("avx512dq") && has!("avx512vl") && has!("fma") {
-                assert_eq!(run(avx512::trace), reference, "AVX-512 tracer");
+        // them (docs/transport.md, build note) fails here. Twice: the five-layer skin (eight-entry
+        // layer tables, one sinusoid) and the same skin with every layer split in two and a second
+        // sinusoid (sixteen-entry tables, the sheets looked up per lane).
+        let halves = |l: Layer| [Layer { thickness_mm: l.thickness_mm / 2.0, ..l }; 2];
+        let l = |eta, mu_a_per_mm, mu_s_per_mm, thickness_mm| Layer { eta, mu_a_per_mm, mu_s_per_mm, g: 0.0, thickness_mm };
+        let split: Vec<Layer> = [l(1.53, 0.2, 6.0, 0.02), l(1.34, 0.8, 6.0, 0.08), l(1.395, 0.25, 3.5, 0.18), l(1.39, 0.15, 3.0, 1.82), l(1.44, 0.03, 1.5, 5.9)]
+            .into_iter()
+            .flat_map(halves)
+            .collect();
+        let wave = |amplitude_mm, period_mm| Interface::Sinusoidal { amplitude_mm, period_x_mm: period_mm, period_y_mm: period_mm, phase_x: 0.3, phase_y: 1.1 };
+        let mut interfaces = vec![Interface::Planar; 9];
+        (interfaces[3], interfaces[5]) = (wave(0.03, 0.15), wave(0.05, 0.2));
+        let ten = Medium::new(&Stack::new(split, 1.0, 1.0, interfaces).unwrap()).unwrap();
+        for m in [skin_with_junction(), ten] {
+            let run = |trace: unsafe fn(&Medium, Roulette, u64, u64, u64, usize, &mut Tally)| {
+                let mut t = Tally::new(GRID, m.n_layers(), true, false);
+                // SAFETY: each tracer is called below only where the processor has its features.
+                unsafe { trace(&m, ROULETTE, 5, 0, 20_000, LANE_SEARCH_ITERATIONS, &mut t) };
+                t.to_result(m.r_specular)
+            };
+            let reference = run(portable::trace);
+            assert!(reference.r_diffuse > 0.25 && reference.photons == 20_000);
+            #[cfg(target_arch = "x86_64")]
+            {
+                use std::arch::is_x86_feature_detected as has;
+                if has!("avx2") && has!("fma") {
+                    assert_eq!(run(avx2::trace), reference, "AVX2 tracer, {} layers", m.n_layers());
+                }
+                if has!("avx512f") && has!("avx512dq") && has!("avx512vl") && has!("fma") {
+                    assert_eq!(run(avx512::trace), reference, "AVX-512 tracer, {} layers", m.n_layers());
+                }
             }
         }
     }
