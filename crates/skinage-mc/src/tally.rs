@@ -7,16 +7,20 @@
 
 use std::f64::consts::PI;
 
-use crate::config::Grid;
+use crate::config::{Grid, MAX_BINS};
 use crate::result::{Exits, RunResult};
 use crate::simd::L;
 
-/// ⌊v⌋ for v ≥ 0, capped at `cap` (NaN gives 0).
+const _: () = assert!(MAX_BINS <= i32::MAX as usize, "bin indices are converted through i32");
+
+/// ⌊v⌋ for v ≥ 0, capped at `cap` (NaN gives 0; caps are grid sizes, at most `MAX_BINS`).
 #[inline(always)]
 fn bin(v: f64, cap: usize) -> usize {
-    let v = v.max(0.0).min(cap as f64);
-    // SAFETY: v is finite and in [0, cap] after the clamp, so the truncation fits a usize.
-    unsafe { v.to_int_unchecked::<usize>() }
+    debug_assert!(cap <= MAX_BINS);
+    let v = v.max(0.0).min(cap.min(MAX_BINS) as f64);
+    // SAFETY: v is finite and in [0, MAX_BINS] after the clamp, so the truncation fits an i32 (a
+    // conversion that vectorises, unlike the one to a 64-bit integer without AVX-512).
+    unsafe { v.to_int_unchecked::<i32>() as usize }
 }
 
 /// Per-photon sums and their squares, for the means and standard errors.
