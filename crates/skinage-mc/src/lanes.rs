@@ -727,12 +727,15 @@ unsafe fn k_geometry<K: Kernel>(l: &Lanes, path: &Path<K::R>) -> Geometry {
         let (mut ns, mut cs) = ([D16::splat(0.0); 3], D16::splat(0.0));
         if K::R::any(sinusoid) {
             let u = [K::widen(K::load(&l.u[0])), K::widen(K::load(&l.u[1])), K::widen(K::load(&l.u[2]))];
-            let (top_sheet, bot_sheet) = (lookup_sheets::<K>(t, &l.layer), lookup_sheets::<K>(t, &l.layer.wrapping_add(V16([1; L]))));
+            // A sole sinusoid is every lane's (no lookup, no choice between the two surfaces).
+            let sole = t.sole_sinusoid.is_some();
+            let top_sheet = lookup_sheets::<K>(t, &l.layer);
+            let bot_sheet = if sole { top_sheet } else { lookup_sheets::<K>(t, &l.layer.wrapping_add(V16([1; L]))) };
             for h in 0..2 {
                 if F8::any(on[h]) {
                     let trig = [0, 1, 2, 3].map(|k| F8::select(ht[h], l.found_trig[0][k].half(h), l.found_trig[1][k].half(h)));
-                    let sheet = pick_sheet(ht[h], &top_sheet[h], &bot_sheet[h]);
-                    let (nh, ch) = sheet.normal_from_trig(trig, [u[0].half(h), u[1].half(h), u[2].half(h)]);
+                    let sheet = if sole { top_sheet[h] } else { pick_sheet(ht[h], &top_sheet[h], &bot_sheet[h]) };
+                    let (nh, ch) = K::normal_from_trig(&sheet, trig, [u[0].half(h), u[1].half(h), u[2].half(h)]);
                     for k in 0..3 {
                         ns[k].set_half(h, nh[k]);
                     }
@@ -1083,6 +1086,11 @@ trait Kernel {
     unsafe fn select_wide(m: <Self::R as Real>::Mask, a: &D16, b: &D16) -> D16;
     unsafe fn lt_wide(a: &D16, b: &D16) -> <Self::R as Real>::Mask;
     unsafe fn first_crossing(s: &Sheet<F8>, p: [F8; 3], u: [F8; 3], sigma: F8, t_max: F8, search: M8, iterations: usize) -> Search<F8>;
+    /// [`Sheet::normal_from_trig`] for eight lanes.
+    #[inline(always)]
+    unsafe fn normal_from_trig(s: &Sheet<F8>, trig: [F8; 4], u: [F8; 3]) -> ([F8; 3], F8) {
+        s.normal_from_trig(trig, u)
+    }
     /// The six uniforms per lane of a step ([`k_draw`], the same bits).
     #[inline(always)]
     unsafe fn draw(rng: &mut [[U8; 4]; 2]) -> [S16; 6] {
@@ -1236,6 +1244,13 @@ macro_rules! register_kernel {
                 let r = sheet.first_crossing(p, u, z(sigma), z(t_max), $m8::from_flags(search), iterations);
                 let trig = [r.trig[0].store(), r.trig[1].store(), r.trig[2].store(), r.trig[3].store()];
                 Search { t: r.t.store(), hit: r.hit.to_flags(), unresolved: r.unresolved.to_flags(), trig }
+            }
+            #[inline(always)]
+            unsafe fn normal_from_trig(s: &Sheet<F8>, trig: [F8; 4], u: [F8; 3]) -> ([F8; 3], F8) {
+                let z = |x: F8| unsafe { $z8::load(&x) };
+                let sheet = Sheet { z_mean: z(s.z_mean), amplitude: z(s.amplitude), kx: z(s.kx), ky: z(s.ky), phase_x: z(s.phase_x), phase_y: z(s.phase_y) };
+                let ([nx, ny, nz], c) = sheet.normal_from_trig([z(trig[0]), z(trig[1]), z(trig[2]), z(trig[3])], [z(u[0]), z(u[1]), z(u[2])]);
+                ([nx.store(), ny.store(), nz.store()], c.store())
             }
             $(
                 #[inline(always)]
