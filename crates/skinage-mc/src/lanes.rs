@@ -1167,6 +1167,16 @@ macro_rules! register_kernel {
         struct $kernel;
 
         #[cfg(target_arch = "x86_64")]
+        impl $kernel {
+            /// A sheet's eight lanes in registers.
+            #[inline(always)]
+            unsafe fn sheet(s: &Sheet<F8>) -> Sheet<$z8> {
+                let z = |x: F8| unsafe { $z8::load(&x) };
+                Sheet { z_mean: z(s.z_mean), amplitude: z(s.amplitude), kx: z(s.kx), ky: z(s.ky), phase_x: z(s.phase_x), phase_y: z(s.phase_y) }
+            }
+        }
+
+        #[cfg(target_arch = "x86_64")]
         impl Kernel for $kernel {
             type R = $z16;
             // SAFETY (all): the caller guarantees the kernel's instruction set (it runs in its tracer only).
@@ -1239,17 +1249,15 @@ macro_rules! register_kernel {
             #[inline(always)]
             unsafe fn first_crossing(s: &Sheet<F8>, p: [F8; 3], u: [F8; 3], sigma: F8, t_max: F8, search: M8, iterations: usize) -> Search<F8> {
                 let z = |x: F8| unsafe { $z8::load(&x) };
-                let sheet = Sheet { z_mean: z(s.z_mean), amplitude: z(s.amplitude), kx: z(s.kx), ky: z(s.ky), phase_x: z(s.phase_x), phase_y: z(s.phase_y) };
                 let (p, u) = ([z(p[0]), z(p[1]), z(p[2])], [z(u[0]), z(u[1]), z(u[2])]);
-                let r = sheet.first_crossing(p, u, z(sigma), z(t_max), $m8::from_flags(search), iterations);
+                let r = unsafe { Self::sheet(s) }.first_crossing(p, u, z(sigma), z(t_max), $m8::from_flags(search), iterations);
                 let trig = [r.trig[0].store(), r.trig[1].store(), r.trig[2].store(), r.trig[3].store()];
                 Search { t: r.t.store(), hit: r.hit.to_flags(), unresolved: r.unresolved.to_flags(), trig }
             }
             #[inline(always)]
             unsafe fn normal_from_trig(s: &Sheet<F8>, trig: [F8; 4], u: [F8; 3]) -> ([F8; 3], F8) {
                 let z = |x: F8| unsafe { $z8::load(&x) };
-                let sheet = Sheet { z_mean: z(s.z_mean), amplitude: z(s.amplitude), kx: z(s.kx), ky: z(s.ky), phase_x: z(s.phase_x), phase_y: z(s.phase_y) };
-                let ([nx, ny, nz], c) = sheet.normal_from_trig([z(trig[0]), z(trig[1]), z(trig[2]), z(trig[3])], [z(u[0]), z(u[1]), z(u[2])]);
+                let ([nx, ny, nz], c) = unsafe { Self::sheet(s) }.normal_from_trig([z(trig[0]), z(trig[1]), z(trig[2]), z(trig[3])], [z(u[0]), z(u[1]), z(u[2])]);
                 ([nx.store(), ny.store(), nz.store()], c.store())
             }
             $(
@@ -1329,9 +1337,14 @@ mod tests {
     const GRID: Grid = Grid { dz_mm: 0.01, nz: 100, dr_mm: 0.01, nr: 100, na: 5 };
 
     /// The issue-3 five-layer skin stack with its corrugated junction (A 0.04 mm, period 0.15 mm).
-    fn skin_with_junction() -> Medium {
+    /// The issue-3 benchmark's five layers (SC, LE, PD, RD, HD).
+    fn skin_layers() -> Vec<Layer> {
         let l = |eta, mu_a_per_mm, mu_s_per_mm, thickness_mm| Layer { eta, mu_a_per_mm, mu_s_per_mm, g: 0.0, thickness_mm };
-        let layers = vec![l(1.53, 0.2, 6.0, 0.02), l(1.34, 0.8, 6.0, 0.08), l(1.395, 0.25, 3.5, 0.18), l(1.39, 0.15, 3.0, 1.82), l(1.44, 0.03, 1.5, 5.9)];
+        vec![l(1.53, 0.2, 6.0, 0.02), l(1.34, 0.8, 6.0, 0.08), l(1.395, 0.25, 3.5, 0.18), l(1.39, 0.15, 3.0, 1.82), l(1.44, 0.03, 1.5, 5.9)]
+    }
+
+    fn skin_with_junction() -> Medium {
+        let layers = skin_layers();
         let dej = Interface::Sinusoidal { amplitude_mm: 0.04, period_x_mm: 0.15, period_y_mm: 0.15, phase_x: 0.3, phase_y: 1.1 };
         let stack = Stack::new(layers, 1.0, 1.0, vec![Interface::Planar, dej, Interface::Planar, Interface::Planar]).unwrap();
         Medium::new(&stack).unwrap()
@@ -1372,11 +1385,7 @@ mod tests {
         // layer tables, one sinusoid) and the same skin with every layer split in two and a second
         // sinusoid (sixteen-entry tables, the sheets looked up per lane).
         let halves = |l: Layer| [Layer { thickness_mm: l.thickness_mm / 2.0, ..l }; 2];
-        let l = |eta, mu_a_per_mm, mu_s_per_mm, thickness_mm| Layer { eta, mu_a_per_mm, mu_s_per_mm, g: 0.0, thickness_mm };
-        let split: Vec<Layer> = [l(1.53, 0.2, 6.0, 0.02), l(1.34, 0.8, 6.0, 0.08), l(1.395, 0.25, 3.5, 0.18), l(1.39, 0.15, 3.0, 1.82), l(1.44, 0.03, 1.5, 5.9)]
-            .into_iter()
-            .flat_map(halves)
-            .collect();
+        let split: Vec<Layer> = skin_layers().into_iter().flat_map(halves).collect();
         let wave = |amplitude_mm, period_mm| Interface::Sinusoidal { amplitude_mm, period_x_mm: period_mm, period_y_mm: period_mm, phase_x: 0.3, phase_y: 1.1 };
         let mut interfaces = vec![Interface::Planar; 9];
         (interfaces[3], interfaces[5]) = (wave(0.03, 0.15), wave(0.05, 0.2));
