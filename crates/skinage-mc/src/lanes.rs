@@ -190,13 +190,15 @@ struct Outcome {
 
 /// What the interface search found for a packet: the exact distances (mm) to the top and bottom
 /// surfaces of its layer (the plane's distance, or infinity, where a surface was not crossed), the
-/// sines and cosines at each crossing (top, bottom; for [`Sheet::normal_from_trig`]), and whether
-/// the search did not settle (the step then goes to the scalar tracer).
+/// unit normal at each crossing oriented along the travel and its cosine of incidence (top,
+/// bottom; [`Sheet::normal_from_trig`]), and whether the search did not settle (the step then goes
+/// to the scalar tracer).
 #[derive(Default)]
 struct Found {
     top: f64,
     bot: f64,
-    trig: [[f64; 4]; 2],
+    normal: [[f64; 3]; 2],
+    cos: [f64; 2],
     unsettled: bool,
 }
 
@@ -258,7 +260,8 @@ struct Lanes<'m> {
     searched: N16,
     found_top: D16,
     found_bot: D16,
-    found_trig: [[D16; 4]; 2],
+    found_normal: [[D16; 3]; 2],
+    found_cos: [D16; 2],
     found_unsettled: N16,
     /// Parked packets in place: `waiting` lists the slots of those not yet searched (fewer than
     /// `W`), `ready` of those searched and waiting for a lane, `free` the empty ones.
@@ -302,7 +305,8 @@ impl<'m> Lanes<'m> {
             searched: no,
             found_top: zd,
             found_bot: zd,
-            found_trig: [[zd; 4]; 2],
+            found_normal: [[zd; 3]; 2],
+            found_cos: [zd; 2],
             found_unsettled: no,
             slots: Vec::new(),
             waiting: Vec::with_capacity(W),
@@ -408,9 +412,10 @@ impl<'m> Lanes<'m> {
         let f = &q.found;
         (self.found_top.0[j], self.found_bot.0[j]) = (f.top, f.bot);
         for s in 0..2 {
-            for k in 0..4 {
-                self.found_trig[s][k].0[j] = f.trig[s][k];
+            for k in 0..3 {
+                self.found_normal[s][k].0[j] = f.normal[s][k];
             }
+            self.found_cos[s].0[j] = f.cos[s];
         }
         self.found_unsettled.0[j] = if f.unsettled { u32::MAX } else { 0 };
         self.searched.0[j] = u32::MAX;
@@ -451,9 +456,10 @@ impl<'m> Lanes<'m> {
             let q = &mut self.slots[i].found;
             (q.top, q.bot, q.unsettled) = (f.top.0[n], f.bot.0[n], f.unsettled.get(n));
             for s in 0..2 {
-                for k in 0..4 {
-                    q.trig[s][k] = f.trig[s][k].0[n];
+                for k in 0..3 {
+                    q.normal[s][k] = f.normal[s][k].0[n];
                 }
+                q.cos[s] = f.cos[s].0[n];
             }
         }
         self.ready.extend_from_slice(&self.waiting);
@@ -713,7 +719,6 @@ unsafe fn k_path_of<K: Kernel>(l: &Lanes, step: &[S16; 4]) -> Path<K::R> {
 unsafe fn k_geometry<K: Kernel>(l: &Lanes, path: &Path<K::R>) -> Geometry {
     let c = K::R::splat;
     let inf = c(f64::INFINITY);
-    let t = &l.table;
     let (fp, to_scatter, to_top, to_bot, top_sin, bot_sin) = (path.fp, path.to_scatter, path.to_top, path.to_bot, path.top_sin, path.bot_sin);
     let searched = K::mask(l.searched);
     let (hit_top, hit_bot, d, sinusoid, d_wide, normal, open);
@@ -721,33 +726,17 @@ unsafe fn k_geometry<K: Kernel>(l: &Lanes, path: &Path<K::R>) -> Geometry {
         let exact = [K::select_wide(searched, &l.found_top, &K::widen(to_top)), K::select_wide(searched, &l.found_bot, &K::widen(to_bot))];
         (hit_top, hit_bot, d, sinusoid) = nearest(K::narrow(&exact[0]), K::narrow(&exact[1]), to_scatter, top_sin, bot_sin);
         // The move in double precision: a sinusoid's crossing exactly as searched; and the local
-        // normal there from the search's sines and cosines (double precision, per half).
-        let (ht, hb, on) = (K::halves(hit_top), K::halves(hit_bot), K::halves(sinusoid));
-        let mut wide = K::widen(d);
-        let (mut ns, mut cs) = ([D16::splat(0.0); 3], D16::splat(0.0));
-        if K::R::any(sinusoid) {
-            let u = [K::widen(K::load(&l.u[0])), K::widen(K::load(&l.u[1])), K::widen(K::load(&l.u[2]))];
-            // A sole sinusoid is every lane's (no lookup, no choice between the two surfaces).
-            let sole = t.sole_sinusoid.is_some();
-            let top_sheet = lookup_sheets::<K>(t, &l.layer);
-            let bot_sheet = if sole { top_sheet } else { lookup_sheets::<K>(t, &l.layer.wrapping_add(V16([1; L]))) };
-            for h in 0..2 {
-                if F8::any(on[h]) {
-                    let trig = [0, 1, 2, 3].map(|k| F8::select(ht[h], l.found_trig[0][k].half(h), l.found_trig[1][k].half(h)));
-                    let sheet = if sole { top_sheet[h] } else { pick_sheet(ht[h], &top_sheet[h], &bot_sheet[h]) };
-                    let (nh, ch) = K::normal_from_trig(&sheet, trig, [u[0].half(h), u[1].half(h), u[2].half(h)]);
-                    for k in 0..3 {
-                        ns[k].set_half(h, nh[k]);
-                    }
-                    cs.set_half(h, ch);
-                }
-            }
-        }
-        for h in 0..2 {
-            wide.set_half(h, F8::select(ht[h], exact[0].half(h), F8::select(hb[h], exact[1].half(h), wide.half(h))));
-        }
-        d_wide = wide;
-        normal = K::R::any(sinusoid).then(|| ([K::store(K::narrow(&ns[0])), K::store(K::narrow(&ns[1])), K::store(K::narrow(&ns[2]))], K::store(K::narrow(&cs))));
+        // normal there as the search found it.
+        d_wide = K::select_wide(hit_top, &exact[0], &K::select_wide(hit_bot, &exact[1], &K::widen(d)));
+        normal = if K::R::any(sinusoid) {
+            // (Written out: a closure called three times would be compiled out of line.)
+            let ([nt, nb], [ct, cb]) = (&l.found_normal, &l.found_cos);
+            let (x, y, z) = (K::select_wide(hit_top, &nt[0], &nb[0]), K::select_wide(hit_top, &nt[1], &nb[1]), K::select_wide(hit_top, &nt[2], &nb[2]));
+            let cos = K::select_wide(hit_top, ct, cb);
+            Some(([K::store(K::narrow(&x)), K::store(K::narrow(&y)), K::store(K::narrow(&z))], K::store(K::narrow(&cos))))
+        } else {
+            None
+        };
         open = searched & K::mask(l.found_unsettled);
     } else {
         (hit_top, hit_bot, d, sinusoid) = nearest(to_top, to_bot, to_scatter, top_sin, bot_sin);
@@ -786,7 +775,8 @@ fn nearest<R: Real>(to_top: R, to_bot: R, to_scatter: R, top_sin: R::Mask, bot_s
 struct Found8 {
     top: F8,
     bot: F8,
-    trig: [[F8; 4]; 2],
+    normal: [[F8; 3]; 2],
+    cos: [F8; 2],
     unsettled: M8,
 }
 
@@ -804,7 +794,8 @@ unsafe fn search<K: Kernel>(sheets: [&Sheet<F8>; 2], p: [F8; 3], u: [F8; 3], ts:
         top = F8::select(a.hit, a.t, top);
         let b = K::first_crossing(sheets[1], p, u, F8::splat(1.0), ts.min(top), on_bot, iterations);
         bot = F8::select(b.hit, b.t, bot);
-        Found8 { top, bot, trig: [a.trig, b.trig], unsettled: a.unresolved | b.unresolved }
+        let ((na, ca), (nb, cb)) = (K::normal_from_trig(sheets[0], a.trig, u), K::normal_from_trig(sheets[1], b.trig, u));
+        Found8 { top, bot, normal: [na, nb], cos: [ca, cb], unsettled: a.unresolved | b.unresolved }
     } else {
         // At most one sinusoid per packet: one search of each packet's own, up to the plane on the
         // other side (or the scattering site), so packets above and below it search together.
@@ -813,7 +804,8 @@ unsafe fn search<K: Kernel>(sheets: [&Sheet<F8>; 2], p: [F8; 3], u: [F8; 3], ts:
         let found = K::first_crossing(&s, p, u, sigma, ts.min(top.min(bot)), on_top | on_bot, iterations);
         top = F8::select(found.hit & on_top, found.t, top);
         bot = F8::select(found.hit & !on_top, found.t, bot);
-        Found8 { top, bot, trig: [found.trig, found.trig], unsettled: found.unresolved }
+        let (n, c) = K::normal_from_trig(&s, found.trig, u);
+        Found8 { top, bot, normal: [n, n], cos: [c, c], unsettled: found.unresolved }
     }
 }
 
@@ -1080,8 +1072,6 @@ trait Kernel {
     /// Lanes widened to f64 (exactly), and f64 lanes rounded to f32.
     unsafe fn widen(x: Self::R) -> D16;
     unsafe fn narrow(x: &D16) -> Self::R;
-    /// The flags of lanes 0–7 and 8–15 as f64 lane flags.
-    unsafe fn halves(m: <Self::R as Real>::Mask) -> [M8; 2];
     /// Per lane `a` where `m`, else `b`; and the lanes where a < b (f64 lanes).
     unsafe fn select_wide(m: <Self::R as Real>::Mask, a: &D16, b: &D16) -> D16;
     unsafe fn lt_wide(a: &D16, b: &D16) -> <Self::R as Real>::Mask;
@@ -1138,10 +1128,6 @@ impl Kernel for ArrayKernel {
     #[inline(always)]
     unsafe fn narrow(x: &D16) -> S16 {
         x.narrow()
-    }
-    #[inline(always)]
-    unsafe fn halves(m: N16) -> [M8; 2] {
-        [m.half(0), m.half(1)]
     }
     #[inline(always)]
     unsafe fn select_wide(m: N16, a: &D16, b: &D16) -> D16 {
@@ -1229,11 +1215,6 @@ macro_rules! register_kernel {
             #[inline(always)]
             unsafe fn narrow(x: &D16) -> $z16 {
                 unsafe { $z16::narrow($z8::load(&x.half(0)), $z8::load(&x.half(1))) }
-            }
-            #[inline(always)]
-            unsafe fn halves(m: $m16) -> [M8; 2] {
-                let [lo, hi] = m.halves();
-                [lo.to_flags(), hi.to_flags()] // (no array map: its closure is compiled out of line)
             }
             #[inline(always)]
             unsafe fn select_wide(m: $m16, a: &D16, b: &D16) -> D16 {
