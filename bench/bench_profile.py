@@ -6,7 +6,8 @@ Required <= 4 s wall time, aim <= 1 s. MCML baselines on one core for the same p
 5-layer case (the machines and rates are in bench_transport.py, or give this machine's with
 ``--mcml-photons-per-s``); each ratio is printed. On a machine slower or faster than the issue's the ratio
 to MCML measured there is the fair reading. Prints the wall time of the whole pipeline (model, 31 engine
-runs, colour, both fits; no files written) and of the fits alone, best and median of ``--repeats`` runs.
+runs, colour, both fits; no files written) and of the fits alone, best and median of ``--repeats`` runs,
+and the same pipeline with a planar junction, for the corrugated junction's cost over the whole profile.
 The machine may be shared: quote the numbers with that caveat.
 
 Run: ``python bench/bench_profile.py [--photons 100000] [--threads 2] [--repeats 3] [--mcml-photons-per-s RATE]``
@@ -37,7 +38,7 @@ def main() -> None:
     args = parser.parse_args()
 
     subject = Subject()  # SCIENCE.md section 9b default: 30-year-old female forearm, type II
-    walls, fits = [], []
+    walls, fits, planar = [], [], []
     for _ in range(args.repeats):
         start = time.perf_counter()
         result = profile(subject, photons=args.photons, seed=1, threads=args.threads, progress=False)
@@ -46,12 +47,16 @@ def main() -> None:
         fit_six_gaussians(result.rgb)
         fit_burley(result.rgb)
         fits.append(time.perf_counter() - start)
+        start = time.perf_counter()
+        profile(subject, photons=args.photons, seed=1, threads=args.threads, corrugated=False, progress=False)
+        planar.append(time.perf_counter() - start)
 
     best, median = min(walls), statistics.median(walls)
     print(f"subject: {subject}")
     print(f"{N_WAVELENGTHS} wavelengths x {args.photons:.0e} photons, {args.threads} threads, {args.repeats} runs")
     print(f"pipeline wall time: best {best:.2f} s, median {median:.2f} s (of which fits {min(fits):.2f} s)")
     print(f"photons/s through the pipeline: {N_WAVELENGTHS * args.photons / best:.3g}")
+    print(f"with a planar junction: best {min(planar):.2f} s; the corrugated junction costs {best / min(planar):.2f}x")
     baselines = mcml_baselines("quoted in issue 4", args.mcml_photons_per_s)
     for name, rate in baselines.items():
         mcml_s = N_WAVELENGTHS * args.photons / rate
