@@ -87,8 +87,10 @@ struct LayerTable {
     /// The surfaces as sheets (a plane as a sheet of zero amplitude, never searched): surface l is
     /// the top of layer l and the bottom of layer l − 1.
     sheet: Sheet<Vec<f64>>,
-    /// The only sinusoid, when there is one (then every lane that searches searches it).
+    /// The only sinusoid, when there is one (then every lane that searches searches it), and
+    /// its constants in single precision (z̄ and A in mm, kx and ky in rad/mm, φx, φy).
     sole_sinusoid: Option<Sheet<f64>>,
+    sole_sinusoid_f32: Option<Sheet<f32>>,
     /// Whether any surface is a sinusoid (else no step is ever parked).
     any_sinusoid: bool,
 }
@@ -127,6 +129,12 @@ impl LayerTable {
                 phase_y: field(|s| s.phase_y),
             },
             sole_sinusoid: if sinusoids.len() == 1 { Some(sinusoids[0]) } else { None },
+            sole_sinusoid_f32: if let [s] = sinusoids[..] {
+                let f = |x: f64| x as f32;
+                Some(Sheet { z_mean: f(s.z_mean), amplitude: f(s.amplitude), kx: f(s.kx), ky: f(s.ky), phase_x: f(s.phase_x), phase_y: f(s.phase_y) })
+            } else {
+                None
+            },
             any_sinusoid: !sinusoids.is_empty(),
         }
     }
@@ -263,6 +271,10 @@ struct Lanes<'m> {
     found_normal: [[D16; 3]; 2],
     found_cos: [D16; 2],
     found_unsettled: N16,
+    /// Lanes whose packet met the sole sinusoid in its last step and sits on it, and the
+    /// surface's slopes ∂z/∂x, ∂z/∂y there (for [`k_leaving`]).
+    on_sheet: N16,
+    sheet_slope: [S16; 2],
     /// Parked packets in place: `waiting` lists the slots of those not yet searched (fewer than
     /// `W`), `ready` of those searched and waiting for a lane, `free` the empty ones.
     slots: Vec<Parked>,
@@ -308,6 +320,8 @@ impl<'m> Lanes<'m> {
             found_normal: [[zd; 3]; 2],
             found_cos: [zd; 2],
             found_unsettled: no,
+            on_sheet: no,
+            sheet_slope: [z; 2],
             slots: Vec::new(),
             waiting: Vec::with_capacity(W),
             ready: Vec::new(),
@@ -418,6 +432,7 @@ impl<'m> Lanes<'m> {
             self.found_cos[s].0[j] = f.cos[s];
         }
         self.found_unsettled.0[j] = if f.unsettled { u32::MAX } else { 0 };
+        self.on_sheet.0[j] = 0;
         self.searched.0[j] = u32::MAX;
         self.active.0[j] = u32::MAX;
         self.free.push(i);
@@ -496,6 +511,7 @@ impl<'m> Lanes<'m> {
         self.segments.0[j] = p.segments.min(u64::from(u32::MAX)) as u32;
         self.sums[j] = p.sums;
         self.layer.0[j] = p.layer as u32;
+        self.on_sheet.0[j] = 0;
     }
 
     /// One step of lane j by the scalar tracer, on the lane's own stream. Returns whether the
@@ -692,8 +708,50 @@ unsafe fn k_path<K: Kernel>(l: &Lanes, fresh: K::R) -> Path<K::R> {
     let meets_top = !((hi0.lt(lo) & hi1.lt(lo)) | (hi.lt(lo0) & hi.lt(lo1)));
     let (lo, hi) = (K::lookup(&t.bot_band[0], &l.layer), K::lookup(&t.bot_band[1], &l.layer));
     let meets_bot = !((hi0.lt(lo) & hi1.lt(lo)) | (hi.lt(lo0) & hi.lt(lo1)));
-    let park = K::mask(l.active) & !searched & ((top_sin & meets_top) | (bot_sin & meets_bot));
+    let mut park = K::mask(l.active) & !searched & ((top_sin & meets_top) | (bot_sin & meets_bot));
+    // (With no vector search rounds every such step goes to the scalar tracer, this one too.)
+    if let (Some(sheet), true) = (&t.sole_sinusoid_f32, l.search_iterations > 0) {
+        let on = park & K::mask(l.on_sheet);
+        if K::R::any(on) {
+            park = park & !(on & k_leaving::<K>(l, sheet, z0, uz, to_scatter.min(to_top.min(to_bot)), top_sin));
+        }
+    }
     Path { fp, to_scatter, to_top, to_bot, z_top, z_bot, top_sin, bot_sin, park: K::bits(park) }
+}
+
+/// Lanes on the sole sinusoid (`sheet`, single precision: they met it in their last step and were
+/// refracted or reflected there) whose step, of length `s` (mm) from depth `z0`, moves away from
+/// it and certainly does not meet it again: they need no search, which would find nothing. The
+/// clearance h (interface.rs; the sinusoid at the top of a lane's layer where `top`, else at its
+/// bottom) is 0 at the start, to the search's 1e-10 mm; its slope there, h' = σ(∂z/∂x ux + ∂z/∂y uy
+/// − uz), comes from the surface's slopes at the crossing (`sheet_slope`), and |h''| ≤ M = A(α² + β²)
+/// [Surface::first_crossing], so h(t) ≥ h't − Mt²/2 − 1e-10 up to where the step leaves the band
+/// [z̄ − A, z̄ + A] (widened by 1e-5 mm). That bound is below the margin only for t < t* ≤
+/// 2·margin/h', where the slope h'(t) ≥ h' − Mt is still positive when h'² > 4M·margin, and a
+/// crossing needs a negative slope; it is above the margin from t* to the end (concave) if it is
+/// there. The margin (1e-6 mm, 1e-6 of the depths and 1e-5 of the bound's terms) covers single
+/// precision with a wide factor, and the 1e-10 mm; the slope's own allowance (1e-6 plus 1e-5 of
+/// its terms) is taken off it where it must be positive. A NaN clears nothing.
+#[inline(always)]
+unsafe fn k_leaving<K: Kernel>(l: &Lanes, sheet: &Sheet<f32>, z0: K::R, uz: K::R, s: K::R, top: Flags<K>) -> Flags<K> {
+    let (c, f) = (K::R::splat, f64::from); // (functions, not closures: see `nearest`)
+    let (a, kx, ky, z_mean) = (c(f(sheet.amplitude)), c(f(sheet.kx)), c(f(sheet.ky)), c(f(sheet.z_mean)));
+    let (ux, uy) = (K::load(&l.u[0]), K::load(&l.u[1]));
+    let (gx, gy) = (K::load(&l.sheet_slope[0]), K::load(&l.sheet_slope[1]));
+    let sigma = K::R::select(top, c(-1.0), c(1.0));
+    let dh = sigma * (gx.mul_add(ux, gy * uy) - uz);
+    let (alpha, beta) = (kx * ux, ky * uy);
+    let m = a * (alpha * alpha + beta * beta);
+    let edge = K::R::select(uz.lt(c(0.0)), z_mean - a - c(1e-5), z_mean + a + c(1e-5));
+    let w = ((edge - z0) / uz).min(s);
+    let curve = c(0.5) * m * w * w;
+    let end = dh * w - curve;
+    let scale = (gx * ux).abs() + (gy * uy).abs() + uz.abs();
+    let margin = c(1e-6) + c(1e-6) * (z0.abs() + c(f(sheet.z_mean.abs() + sheet.amplitude))) + c(1e-5) * (scale * w + curve);
+    // The slope's own allowance, taken off where the slope must stay positive.
+    let slope_margin = c(1e-6) + c(1e-5) * scale;
+    let dh_low = dh - slope_margin;
+    c(0.0).lt(dh_low) & margin.lt(end) & (c(4.0) * m * margin).lt(dh_low * dh_low)
 }
 
 /// Per lane, the depths of the top and bottom planes of its layer (mm), and whether the top and
@@ -966,6 +1024,14 @@ unsafe fn k_commit<K: Kernel>(l: &mut Lanes, g: &Geometry, a: &Absorption, t: &T
     let carried = (fp - d * K::lookup(&l.table.mu_s, &l.layer)).max(c(0.0));
     l.free_path = K::store(K::R::select(scalar, fp, K::R::select(hit, carried, c(0.0))));
     let live = active & !scalar;
+    // Packets that met the sole sinusoid sit on it: its slopes there, −nx/nz and −ny/nz of the
+    // normal (whichever way it points), for the next step's k_leaving.
+    l.on_sheet = N16([0; L]);
+    if let (Some((ns, _)), true) = (&g.normal, l.table.sole_sinusoid.is_some()) {
+        l.on_sheet = K::flags(live & K::mask(g.sinusoid));
+        let inv = c(-1.0) / K::load(&ns[2]);
+        l.sheet_slope = [K::store(K::load(&ns[0]) * inv), K::store(K::load(&ns[1]) * inv)];
+    }
     let absorbed = K::select_wide(live, &a.dw, &zero);
     l.absorbed = l.absorbed + absorbed;
     l.absorbed_in_layer = l.absorbed_in_layer + absorbed;
@@ -1355,6 +1421,58 @@ mod tests {
             let se = (sa * sa + sb * sb).sqrt();
             assert!((a - b).abs() <= 4.0 * se, "{name}: vector {a} vs scalar {b} ({:.1} s.e.)", (a - b).abs() / se);
         }
+    }
+
+    #[test]
+    fn a_step_cleared_as_leaving_the_junction_does_not_meet_it_again() {
+        // k_leaving against the clearance sampled densely along the step (independent of the root
+        // search): packets on the junction, on either side, moving away from it, steps up to
+        // 0.3 mm. Every step it clears must stay clear of the surface, and it must clear a fair
+        // share of them (else this test would test nothing).
+        let m = skin_with_junction();
+        let dej = m.surfaces[2]; // the top of layer 2 (PD), the bottom of layer 1 (LE)
+        let mut l = Lanes::new(&m, ROULETTE, 1, 0, LANE_SEARCH_ITERATIONS, &Tally::new(GRID, m.n_layers(), false, false));
+        let sheet = l.table.sole_sinusoid_f32.expect("one sinusoid");
+        let mut rng = PhotonRng(stream_state(7, 0));
+        let (mut cleared, mut total) = (0, 0);
+        for _ in 0..1000 {
+            let (mut step, mut below) = (S16::splat(0.0), N16([0; L]));
+            for j in 0..L {
+                let (x, y) = (2.0 * rng.uniform() - 1.0, 2.0 * rng.uniform() - 1.0);
+                let under = rng.uniform() < 0.5;
+                let (ct, phi) = (2.0 * rng.uniform() - 1.0, std::f64::consts::TAU * rng.uniform());
+                let st = (1.0 - ct * ct).sqrt();
+                let mut u = [st * phi.cos(), st * phi.sin(), ct];
+                let ((gx, gy), sigma) = (dej.gradient(x, y), if under { -1.0 } else { 1.0 });
+                if sigma * (gx * u[0] + gy * u[1] - u[2]) < 0.0 {
+                    u = u.map(|c| -c); // away from the surface
+                }
+                for k in 0..3 {
+                    l.pos[k].0[j] = [x, y, dej.height(x, y)][k];
+                    l.u[k].0[j] = u[k] as f32;
+                }
+                (l.sheet_slope[0].0[j], l.sheet_slope[1].0[j]) = (gx as f32, gy as f32);
+                below.0[j] = if under { u32::MAX } else { 0 };
+                step.0[j] = (0.3 * rng.uniform()) as f32;
+            }
+            // SAFETY: the array kernel needs no extra instruction set.
+            let clear = unsafe { k_leaving::<ArrayKernel>(&l, &sheet, l.pos[2].narrow(), l.u[2], step, below) };
+            for j in 0..L {
+                total += 1;
+                if !clear.get(j) {
+                    continue;
+                }
+                cleared += 1;
+                let sigma = if below.get(j) { -1.0 } else { 1.0 };
+                let (p, u, s) = ([0, 1, 2].map(|k| l.pos[k].0[j]), [0, 1, 2].map(|k| f64::from(l.u[k].0[j])), f64::from(step.0[j]));
+                for i in 1..=4000 {
+                    let t = s * f64::from(i) / 4000.0;
+                    let h = sigma * (dej.height(p[0] + u[0] * t, p[1] + u[1] * t) - (p[2] + u[2] * t));
+                    assert!(h > 0.0, "lane {j}: cleared, yet the clearance is {h} mm at t = {t} of {s} mm");
+                }
+            }
+        }
+        assert!(cleared * 5 >= total, "cleared {cleared} of {total}");
     }
 
     #[test]
