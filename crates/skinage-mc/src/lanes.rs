@@ -708,15 +708,23 @@ unsafe fn k_path<K: Kernel>(l: &Lanes, fresh: K::R) -> Path<K::R> {
     let meets_top = !((hi0.lt(lo) & hi1.lt(lo)) | (hi.lt(lo0) & hi.lt(lo1)));
     let (lo, hi) = (K::lookup(&t.bot_band[0], &l.layer), K::lookup(&t.bot_band[1], &l.layer));
     let meets_bot = !((hi0.lt(lo) & hi1.lt(lo)) | (hi.lt(lo0) & hi.lt(lo1)));
-    let mut park = K::mask(l.active) & !searched & ((top_sin & meets_top) | (bot_sin & meets_bot));
+    let park = K::mask(l.active) & !searched & ((top_sin & meets_top) | (bot_sin & meets_bot));
+    Path { fp, to_scatter, to_top, to_bot, z_top, z_bot, top_sin, bot_sin, park: K::bits(park) }
+}
+
+/// `path` without the lanes to park that [`k_leaving`] clears. (Apart from [`k_path`]: there its
+/// code made the planar steps 5–8 % slower, though they never reach it.)
+#[inline(always)]
+unsafe fn k_leave<K: Kernel>(l: &Lanes, mut path: Path<K::R>) -> Path<K::R> {
     // (With no vector search rounds every such step goes to the scalar tracer, this one too.)
-    if let (Some(sheet), true) = (&t.sole_sinusoid_f32, l.search_iterations > 0) {
-        let on = park & K::mask(l.on_sheet);
-        if K::R::any(on) {
-            park = park & !(on & k_leaving::<K>(l, sheet, z0, uz, to_scatter.min(to_top.min(to_bot)), top_sin));
+    if let (Some(sheet), true) = (&l.table.sole_sinusoid_f32, l.search_iterations > 0) {
+        let on = path.park & K::bits(K::mask(l.on_sheet));
+        if on != 0 {
+            let (z0, uz, s) = (K::narrow(&l.pos[2]), K::load(&l.u[2]), path.to_scatter.min(path.to_top.min(path.to_bot)));
+            path.park &= !(on & K::bits(k_leaving::<K>(l, sheet, z0, uz, s, path.top_sin)));
         }
     }
-    Path { fp, to_scatter, to_top, to_bot, z_top, z_bot, top_sin, bot_sin, park: K::bits(park) }
+    path
 }
 
 /// Lanes on the sole sinusoid (`sheet`, single precision: they met it in their last step and were
@@ -1026,11 +1034,13 @@ unsafe fn k_commit<K: Kernel>(l: &mut Lanes, g: &Geometry, a: &Absorption, t: &T
     let live = active & !scalar;
     // Packets that met the sole sinusoid sit on it: its slopes there, −nx/nz and −ny/nz of the
     // normal (whichever way it points), for the next step's k_leaving.
-    l.on_sheet = N16([0; L]);
-    if let (Some((ns, _)), true) = (&g.normal, l.table.sole_sinusoid.is_some()) {
-        l.on_sheet = K::flags(live & K::mask(g.sinusoid));
-        let inv = c(-1.0) / K::load(&ns[2]);
-        l.sheet_slope = [K::store(K::load(&ns[0]) * inv), K::store(K::load(&ns[1]) * inv)];
+    if l.table.sole_sinusoid.is_some() {
+        l.on_sheet = N16([0; L]);
+        if let Some((ns, _)) = &g.normal {
+            l.on_sheet = K::flags(live & K::mask(g.sinusoid));
+            let inv = c(-1.0) / K::load(&ns[2]);
+            l.sheet_slope = [K::store(K::load(&ns[0]) * inv), K::store(K::load(&ns[1]) * inv)];
+        }
     }
     let absorbed = K::select_wide(live, &a.dw, &zero);
     l.absorbed = l.absorbed + absorbed;
@@ -1069,7 +1079,7 @@ unsafe fn k_step<K: Kernel>(l: &mut Lanes, photons: u64, launched: &mut u64) -> 
     let xi = K::draw(&mut l.rng);
     // s = −ln ξ' with ξ' = 1 − ξ in [2^−23, 1] (module docs): finite always.
     let fresh = -ln(K::R::splat(1.0) - K::load(&xi[0]));
-    let mut path = k_path::<K>(l, fresh);
+    let mut path = k_leave::<K>(l, k_path::<K>(l, fresh));
     // Packets whose step may meet a sinusoid go to the search queue and their lanes take others
     // (the docs of `Lanes`); a new photon may need parking in turn.
     while path.park != 0 {
@@ -1087,7 +1097,7 @@ unsafe fn k_step<K: Kernel>(l: &mut Lanes, photons: u64, launched: &mut u64) -> 
         }
         // Lanes that took ready packets have their steps already (the same values k_path would
         // give); a new photon needs the whole computation, parking included.
-        path = if *launched == before { k_path_of::<K>(l, &step) } else { k_path::<K>(l, fresh) };
+        path = if *launched == before { k_path_of::<K>(l, &step) } else { k_leave::<K>(l, k_path::<K>(l, fresh)) };
     }
     let g = k_geometry::<K>(l, &path);
     let a = k_absorb::<K>(l, &g.d, &xi[1]);
