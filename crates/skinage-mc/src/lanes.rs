@@ -87,10 +87,8 @@ struct LayerTable {
     /// The surfaces as sheets (a plane as a sheet of zero amplitude, never searched): surface l is
     /// the top of layer l and the bottom of layer l − 1.
     sheet: Sheet<Vec<f64>>,
-    /// The only sinusoid, when there is one (then every lane that searches searches it), and
-    /// its constants in single precision (z̄ and A in mm, kx and ky in rad/mm, φx, φy).
+    /// The only sinusoid, when there is one (then every lane that searches searches it).
     sole_sinusoid: Option<Sheet<f64>>,
-    sole_sinusoid_f32: Option<Sheet<f32>>,
     /// Whether any surface is a sinusoid (else no step is ever parked).
     any_sinusoid: bool,
 }
@@ -129,12 +127,6 @@ impl LayerTable {
                 phase_y: field(|s| s.phase_y),
             },
             sole_sinusoid: if sinusoids.len() == 1 { Some(sinusoids[0]) } else { None },
-            sole_sinusoid_f32: if let [s] = sinusoids[..] {
-                let f = |x: f64| x as f32;
-                Some(Sheet { z_mean: f(s.z_mean), amplitude: f(s.amplitude), kx: f(s.kx), ky: f(s.ky), phase_x: f(s.phase_x), phase_y: f(s.phase_y) })
-            } else {
-                None
-            },
             any_sinusoid: !sinusoids.is_empty(),
         }
     }
@@ -717,7 +709,7 @@ unsafe fn k_path<K: Kernel>(l: &Lanes, fresh: K::R) -> Path<K::R> {
 #[inline(always)]
 unsafe fn k_leave<K: Kernel>(l: &Lanes, mut path: Path<K::R>) -> Path<K::R> {
     // (With no vector search rounds every such step goes to the scalar tracer, this one too.)
-    if let (Some(sheet), true) = (&l.table.sole_sinusoid_f32, l.search_iterations > 0) {
+    if let (Some(sheet), true) = (&l.table.sole_sinusoid, l.search_iterations > 0) {
         let on = path.park & K::bits(K::mask(l.on_sheet));
         if on != 0 {
             let (z0, uz, s) = (K::narrow(&l.pos[2]), K::load(&l.u[2]), path.to_scatter.min(path.to_top.min(path.to_bot)));
@@ -727,8 +719,8 @@ unsafe fn k_leave<K: Kernel>(l: &Lanes, mut path: Path<K::R>) -> Path<K::R> {
     path
 }
 
-/// Lanes on the sole sinusoid (`sheet`, single precision: they met it in their last step and were
-/// refracted or reflected there) whose step, of length `s` (mm) from depth `z0`, moves away from
+/// Lanes on the sole sinusoid (`sheet`, taken in single precision: they met it in their last step
+/// and were refracted or reflected there) whose step, of length `s` (mm) from depth `z0`, moves away from
 /// it and certainly does not meet it again: they need no search, which would find nothing. The
 /// clearance h (interface.rs; the sinusoid at the top of a lane's layer where `top`, else at its
 /// bottom) is 0 at the start, to the search's 1e-10 mm; its slope there, h' = σ(∂z/∂x ux + ∂z/∂y uy
@@ -741,9 +733,9 @@ unsafe fn k_leave<K: Kernel>(l: &Lanes, mut path: Path<K::R>) -> Path<K::R> {
 /// precision with a wide factor, and the 1e-10 mm; the slope's own allowance (1e-6 plus 1e-5 of
 /// its terms) is taken off it where it must be positive. A NaN clears nothing.
 #[inline(always)]
-unsafe fn k_leaving<K: Kernel>(l: &Lanes, sheet: &Sheet<f32>, z0: K::R, uz: K::R, s: K::R, top: Flags<K>) -> Flags<K> {
-    let (c, f) = (K::R::splat, f64::from); // (functions, not closures: see `nearest`)
-    let (a, kx, ky, z_mean) = (c(f(sheet.amplitude)), c(f(sheet.kx)), c(f(sheet.ky)), c(f(sheet.z_mean)));
+unsafe fn k_leaving<K: Kernel>(l: &Lanes, sheet: &Sheet<f64>, z0: K::R, uz: K::R, s: K::R, top: Flags<K>) -> Flags<K> {
+    let c = K::R::splat;
+    let (a, kx, ky, z_mean) = (c(sheet.amplitude), c(sheet.kx), c(sheet.ky), c(sheet.z_mean));
     let (ux, uy) = (K::load(&l.u[0]), K::load(&l.u[1]));
     let (gx, gy) = (K::load(&l.sheet_slope[0]), K::load(&l.sheet_slope[1]));
     let sigma = K::R::select(top, c(-1.0), c(1.0));
@@ -755,7 +747,7 @@ unsafe fn k_leaving<K: Kernel>(l: &Lanes, sheet: &Sheet<f32>, z0: K::R, uz: K::R
     let curve = c(0.5) * m * w * w;
     let end = dh * w - curve;
     let scale = (gx * ux).abs() + (gy * uy).abs() + uz.abs();
-    let margin = c(1e-6) + c(1e-6) * (z0.abs() + c(f(sheet.z_mean.abs() + sheet.amplitude))) + c(1e-5) * (scale * w + curve);
+    let margin = c(1e-6) + c(1e-6) * (z0.abs() + c(sheet.z_mean.abs() + sheet.amplitude)) + c(1e-5) * (scale * w + curve);
     // The slope's own allowance, taken off where the slope must stay positive.
     let slope_margin = c(1e-6) + c(1e-5) * scale;
     let dh_low = dh - slope_margin;
@@ -1442,7 +1434,7 @@ mod tests {
         let m = skin_with_junction();
         let dej = m.surfaces[2]; // the top of layer 2 (PD), the bottom of layer 1 (LE)
         let mut l = Lanes::new(&m, ROULETTE, 1, 0, LANE_SEARCH_ITERATIONS, &Tally::new(GRID, m.n_layers(), false, false));
-        let sheet = l.table.sole_sinusoid_f32.expect("one sinusoid");
+        let sheet = l.table.sole_sinusoid.expect("one sinusoid");
         let mut rng = PhotonRng(stream_state(7, 0));
         let (mut cleared, mut total) = (0, 0);
         for _ in 0..1000 {
