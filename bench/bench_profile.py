@@ -10,17 +10,26 @@ runs, colour, both fits; no files written) and of the fits alone, best and media
 and the same pipeline with a planar junction, for the corrugated junction's cost over the whole profile.
 The machine may be shared: quote the numbers with that caveat.
 
-Run: ``python bench/bench_profile.py [--photons 100000] [--threads 2] [--repeats 3] [--mcml-photons-per-s RATE]``
+``--mcml PATH`` times an MCML 1.2 executable (one core) on the profile's own runs, written by
+:func:`skinage.pipeline.mci_text` (31 planar stacks, MCML has no corrugation; 20 depth bins instead of
+2000, which only shrinks the A(r, z) array MCML writes), best of ``--repeats``: the fair baseline for
+"MCML would need about 16 s", since the photons' path lengths differ from wavelength to wavelength.
+
+Run: ``python bench/bench_profile.py [--photons 100000] [--threads 2] [--repeats 3] [--mcml-photons-per-s RATE] [--mcml PATH]``
 """
 
 from __future__ import annotations
 
 import argparse
+import shutil
 import statistics
+import subprocess
+import tempfile
 import time
+from pathlib import Path
 
 from bench_transport import mcml_baselines, mcml_rate  # bench/ is on the path when run as a script
-from skinage.pipeline import profile
+from skinage.pipeline import mci_text, profile
 from skinage.profiles import fit_burley, fit_six_gaussians
 from skinage.subject import Subject
 
@@ -35,7 +44,12 @@ def main() -> None:
     parser.add_argument("--repeats", type=int, default=3)
     parser.add_argument("--mcml-photons-per-s", type=mcml_rate, default=None,
                         help="MCML 1.2.2's rate on one core of this machine (default: the stored measurements)")
+    parser.add_argument("--mcml", metavar="PATH", default=None,
+                        help="an MCML 1.2 executable, timed on the profile's own runs (planar)")
     args = parser.parse_args()
+    mcml = None if args.mcml is None else shutil.which(args.mcml)
+    if args.mcml is not None and mcml is None:
+        parser.error(f"--mcml: {args.mcml!r} is not an executable")
 
     subject = Subject()  # SCIENCE.md section 9b default: 30-year-old female forearm, type II
     walls, fits, planar = [], [], []
@@ -61,11 +75,26 @@ def main() -> None:
     for name, rate in baselines.items():
         mcml_s = N_WAVELENGTHS * args.photons / rate
         print(f"vs MCML on one core ({name}, {rate:.3g}/s, ~{mcml_s:.1f} s): {mcml_s / best:.1f}x faster")
+    if mcml is not None:
+        mcml_s = min(time_mcml(mcml, subject, args.photons) for _ in range(args.repeats))
+        print(f"MCML ({mcml}) on the profile's own runs, planar, one core: best {mcml_s:.2f} s; skinage "
+              f"{mcml_s / best:.1f}x faster corrugated, {mcml_s / min(planar):.1f}x planar "
+              f"(the issue's 4 s against its 16 s are 4x)")
     if (args.photons, args.threads) != (100_000, 2):
         print(f"the issue's verdicts (<= {REQUIRED_S:g} s, aim <= {AIM_S:g} s) apply to 1e5 photons on 2 threads only")
         return
     print(f"required <= {REQUIRED_S:g} s: {'PASS' if best <= REQUIRED_S else 'FAIL'}; aim <= {AIM_S:g} s: "
           f"{'met' if best <= AIM_S else 'not met'}")
+
+
+def time_mcml(mcml: str, subject: Subject, photons: int) -> float:
+    """Wall time (s) of MCML running the profile's runs of ``subject``, in a scratch folder."""
+    with tempfile.TemporaryDirectory() as scratch:
+        mci = Path(scratch) / "profile.mci"
+        mci.write_text(mci_text(subject, photons=photons, depth_bins=20, name="profile"))
+        start = time.perf_counter()
+        subprocess.run([mcml, mci.name], cwd=scratch, check=True, stdout=subprocess.DEVNULL, stdin=subprocess.DEVNULL)
+        return time.perf_counter() - start
 
 
 if __name__ == "__main__":

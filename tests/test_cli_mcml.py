@@ -149,3 +149,56 @@ def test_callback_exception_stops_the_run(tmp_path):
     with pytest.raises(Stop):
         _core.mcml_run_file(VAN_DE_HULST_MCI, out_dir=tmp_path, seed=1, on_progress=on_progress)
     assert list(tmp_path.iterdir()) == []
+
+
+# ``skinage mci``: the profile's runs written as an MCML input file (the writer is tested against
+# the MCML manual's sample file in crates/skinage-mc/tests/mci_parse.rs).
+
+
+def test_the_subject_written_for_mcml_runs_as_the_planar_profile(tmp_path, capsys):
+    """The file's runs are the planar profile's: ``skinage mcml`` on it (run k seeded 1 + k) gives at
+    each wavelength the diffuse reflectance that ``transport.run`` gives the profile's planar stack
+    with the same seed, within 3 standard errors of the difference (the two runs share their random
+    streams; only the cm round trip of the coefficients can make them part)."""
+    from skinage import pipeline, transport
+    from skinage.biophysics import biophysics
+    from skinage.optics import optical_stack
+    from skinage.subject import Subject
+
+    mci = tmp_path / "young.mci"
+    args = ["mci", "--out", str(mci), "--age", "30", "--skin-type", "II", "--wavelengths", "450,650", "--photons",
+            "5000", "--depth-bins", "50"]
+    assert main(args) == 0, capsys.readouterr().err
+    text = mci.read_text()
+    assert text.startswith("# skinage ") and "age_years=30.0" in text and "skin_type='II'" in text
+    code, out, err = run_cli(capsys, mci, "--out-dir", tmp_path, "--json", "--seed", "1")
+    assert code == 0, err
+    runs = json.loads(out)["runs"]
+    assert [Path(r["mco"]).name for r in runs] == ["young_450nm.mco", "young_650nm.mco"]
+
+    optics = optical_stack(biophysics(Subject(age_years=30, skin_type="II")), [450.0, 650.0])
+    grid = pipeline._grid(optics, pipeline.DEFAULT_RADIUS_MAX_MM, 50)
+    for k, summary in enumerate(runs):
+        engine = transport.run(pipeline._transport_stack(optics, k, None), photons=5000, seed=1 + k, grid=grid)
+        assert summary["r_specular"] == pytest.approx(engine.r_specular, rel=1e-12)
+        assert abs(summary["r_diffuse"] - engine.r_diffuse) < 3 * math.sqrt(2) * engine.r_diffuse_stderr
+        in_parm = read_mco(tmp_path / Path(summary["mco"]).name)["InParm"]
+        assert in_parm[:6] == [5000, pytest.approx(grid.dz_mm / 10), pytest.approx(grid.dr_mm / 10), 50,
+                               pipeline.N_RINGS, 1]
+
+
+@pytest.mark.parametrize(
+    ("args", "expected"),
+    [
+        (["--out", "{tmp}/missing/a.mci"], "out="),
+        (["--out", "{tmp}"], "out="),
+        (["--out", "{tmp}/a.mci", "--depth-bins", "0"], "depth_bins=0 is outside the accepted range: an integer in [1, 2000]"),
+        (["--out", "{tmp}/a.mci", "--photons", "0"], "photons=0"),
+        (["--out", "{tmp}/a.mci", "--wavelengths", "300:400:10"], "wavelength"),
+    ],
+)
+def test_mci_bad_arguments_exit_2_with_one_line(tmp_path, capsys, args, expected):
+    code = main(["mci", *(a.format(tmp=tmp_path) for a in args)])
+    err = capsys.readouterr().err
+    assert code == 2 and expected in err and len(err.strip().splitlines()) == 1, err
+    assert not (tmp_path / "a.mci").exists()

@@ -10,7 +10,7 @@ import pytest
 
 from skinage import _core, transport
 from skinage.errors import SkinageValueError
-from skinage.transport import Corrugation, Grid, Layer, Stack, run
+from skinage.transport import Corrugation, Grid, Layer, Stack, mci_text, run
 
 SMALL = Grid(dz_mm=0.02, nz=30, dr_mm=0.05, nr=20, na=6)
 SLAB = Stack([Layer(mu_a_per_mm=1.0, mu_s_per_mm=9.0, g=0.75, eta=1.0, thickness_mm=0.2)])
@@ -156,3 +156,17 @@ class TestProgressAndInterruption:
         assert not r.complete
         assert r.photons == 4 * _core.BATCH_PHOTONS and r.photons_requested == 10 * _core.BATCH_PHOTONS
         assert balance(r) == pytest.approx(1.0, abs=1e-12)
+
+
+def test_mci_text_refuses_what_mcml_cannot_hold():
+    """MCML has planar interfaces only and g in [0, 1): each refusal names the field."""
+    layer = Layer(mu_a_per_mm=0.1, mu_s_per_mm=10.0, g=0.0, eta=1.4, thickness_mm=1.0)
+    wavy = Stack([layer, layer], interfaces=[Corrugation(amplitude_mm=0.04, period_x_mm=0.15, period_y_mm=0.15)])
+    with pytest.raises(SkinageValueError, match=r"interfaces\[0\]=.*planar"):
+        mci_text({"a.mco": wavy}, photons=10)
+    with pytest.raises(SkinageValueError, match=r"layers\[0\]\.g=-0.5"):
+        mci_text({"a.mco": Stack([Layer(0.1, 10.0, -0.5, 1.4, 1.0)])}, photons=10)
+    with pytest.raises(SkinageValueError, match="stacks"):
+        mci_text({}, photons=10)
+    with pytest.raises(SkinageValueError, match="photons"):
+        mci_text({"a.mco": Stack([layer])}, photons=-1)

@@ -7,6 +7,7 @@ Public objects
 - :func:`profile`: run it, returning a frozen :class:`ProfileResult`.
 - :class:`ProfileResult`: every output, with :meth:`ProfileResult.to_dict` = the fields of ``profile.json``.
 - :func:`write_profile`: ``profile.json``, ``reflectance.csv``, ``profile_rgb.csv`` and the plots.
+- :func:`mci_text`: the same runs, with a planar DEJ, as an MCML input file (``skinage mci``).
 
 Transport set-up ([IG15] section 5, SCIENCE.md section 8): a pencil beam normal to the surface, ambient
 eta = 1 above and below, each layer with g = 0 and mu_s = mu_s' (SCIENCE.md section 2), the DEJ corrugated
@@ -60,7 +61,7 @@ from skinage.profiles import (
 )
 from skinage.subject import Subject
 
-__all__ = ["DEFAULT_RADIUS_MAX_MM", "N_RINGS", "N_DEPTH_BINS", "ProfileResult", "profile", "write_profile"]
+__all__ = ["DEFAULT_RADIUS_MAX_MM", "N_RINGS", "N_DEPTH_BINS", "ProfileResult", "mci_text", "profile", "write_profile"]
 
 DEFAULT_RADIUS_MAX_MM = 10.0  # SCIENCE.md section 8: r_max >= 8-10 mm, the red tail is long
 N_RINGS = 1000  # dr = 0.01 mm at the default r_max (SCIENCE.md section 8: 0.005-0.01 mm)
@@ -352,23 +353,83 @@ def profile(
     [IG15] section 5; SCIENCE.md sections 2, 6, 8.
     """
     _check_run_inputs(photons, radius_max_mm, seed, threads)
-    wl = parse_wavelengths(wavelength_nm) if isinstance(wavelength_nm, str) else np.asarray(wavelength_nm, float)
+    wl = _wavelengths(wavelength_nm)
     srgb_weights(wl)  # checks the grid for the colour step before any photon is traced
     bio: Biophysics = biophysics(subject, overrides, n_layers)
     optics = optical_stack(bio, wl)
     corrugation = _corrugation(optics, corrugated, seed)
-    total_depth_mm = sum(layer.thickness_mm for layer in optics.layers)
-    grid = transport.Grid(
-        dz_mm=total_depth_mm / N_DEPTH_BINS,
-        nz=N_DEPTH_BINS,
-        dr_mm=radius_max_mm / N_RINGS,
-        nr=N_RINGS,
-        na=N_ANGLE_BINS,
-    )
+    grid = _grid(optics, radius_max_mm)
     runs = _run_wavelengths(optics, corrugation, progress, photons=photons, seed=seed, threads=threads, grid=grid)
     inputs = dict(subject=subject, overrides=overrides, n_layers=n_layers, corrugated=corrugated)
     inputs.update(photons=photons, seed=seed)
     return _assemble(inputs, bio, optics, corrugation, grid, runs)
+
+
+def mci_text(
+    subject: Subject,
+    overrides: Overrides | None = None,
+    n_layers: int = 5,
+    wavelength_nm: ArrayLike | str = DEFAULT_WAVELENGTHS,
+    photons: int = 100_000,
+    radius_max_mm: float = DEFAULT_RADIUS_MAX_MM,
+    depth_bins: int = N_DEPTH_BINS,
+    name: str = "skin",
+) -> str:
+    """
+    The subject's runs of :func:`profile` as an MCML 1.2 input file, for MCML or ``skinage mcml``.
+
+    One run per wavelength, written to ``{name}_{wavelength}nm.mco``, with the profile's stack (g = 0,
+    mu_s = mu_s', ambient eta = 1; module notes) and grid, and the DEJ planar: MCML has no corrugated
+    interface, so these runs are those of ``profile(..., corrugated=False)``.
+
+    Parameters
+    ----------
+    subject, overrides, n_layers, wavelength_nm, photons, radius_max_mm
+        As for :func:`profile`.
+    depth_bins
+        Depth bins over the whole stack, in [1, 2000]; the profile's 2000 by default. MCML writes its
+        A(r, z) array whole, N_RINGS x depth_bins values per run (about 30 MB of text at 2000).
+    name
+        Stem of the output file names.
+
+    Returns
+    -------
+    str
+        The file's text (MCML units, cm and cm^-1), with the subject in its header comment.
+
+    Raises
+    ------
+    SkinageValueError
+        For bad input, naming the parameter and its accepted range.
+
+    References
+    ----------
+    [WJ92] Wang & Jacques (1992), the MCML manual, ch. 9.1; see :func:`skinage.transport.mci_text`.
+    """
+    _check_run_inputs(photons, radius_max_mm, seed=1, threads=None)
+    if isinstance(depth_bins, bool) or not isinstance(depth_bins, (int, np.integer)) or not 1 <= depth_bins <= N_DEPTH_BINS:
+        raise SkinageValueError("depth_bins", depth_bins, f"an integer in [1, {N_DEPTH_BINS}]")
+    optics = optical_stack(biophysics(subject, overrides, n_layers), _wavelengths(wavelength_nm))
+    stacks = {f"{name}_{wl:g}nm.mco": _transport_stack(optics, i, None) for i, wl in enumerate(optics.wavelength_nm)}
+    described = f"{subject}" + ("" if overrides is None else f", overrides {overrides}") + f", {n_layers} layers"
+    comment = (
+        f"skinage {skinage.__version__}: {described}\n"
+        "one run per wavelength; g = 0 and mu_s = mu_s' (SCIENCE.md section 2); the DEJ planar (MCML has no corrugation)"
+    )
+    return transport.mci_text(stacks, photons, _grid(optics, radius_max_mm, int(depth_bins)), comment)
+
+
+def _wavelengths(wavelength_nm: ArrayLike | str) -> NDArray:
+    """Wavelengths in nm from a spec such as ``'400:700:10'`` or an array."""
+    return parse_wavelengths(wavelength_nm) if isinstance(wavelength_nm, str) else np.asarray(wavelength_nm, float)
+
+
+def _grid(optics: OpticalStack, radius_max_mm: float, depth_bins: int = N_DEPTH_BINS) -> transport.Grid:
+    """The profile's tally grid (module notes): N_RINGS rings to radius_max_mm, depth_bins over the whole stack."""
+    total_depth_mm = sum(layer.thickness_mm for layer in optics.layers)
+    return transport.Grid(
+        dz_mm=total_depth_mm / depth_bins, nz=depth_bins, dr_mm=radius_max_mm / N_RINGS, nr=N_RINGS, na=N_ANGLE_BINS
+    )
 
 
 def _run_wavelengths(optics: OpticalStack, corrugation, progress: bool, **engine_args) -> list:

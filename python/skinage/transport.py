@@ -3,7 +3,7 @@ Light transport through a layered stack: the Rust Monte Carlo core (``skinage._c
 physics [WJZ95] with corrugated interfaces [IG15, Eq. 1], driven from Python.
 
 Public objects: :class:`Layer`, :class:`Corrugation`, :class:`Stack`, :class:`Grid`,
-:class:`Exits`, :class:`TransportResult`, :func:`run`.
+:class:`Exits`, :class:`TransportResult`, :func:`run`, :func:`mci_text` (stacks as an MCML input file).
 
 Units: lengths in mm, coefficients in mm^-1 (natural log), angles in radians. Every tally is per
 incident photon. The same ``seed`` gives bit-identical results at any thread count.
@@ -30,7 +30,7 @@ from numpy.typing import NDArray
 from skinage import _core
 from skinage.errors import SkinageValueError
 
-__all__ = ["Corrugation", "Exits", "Grid", "Layer", "Stack", "TransportResult", "run"]
+__all__ = ["Corrugation", "Exits", "Grid", "Layer", "Stack", "TransportResult", "mci_text", "run"]
 
 WEIGHT_THRESHOLD = 1e-4  # MCML's default roulette threshold [WJZ95]
 ROULETTE_CHANCE = 0.1  # MCML's default survival chance [WJZ95]
@@ -404,6 +404,53 @@ def run(
     )  # fmt: skip
     _run_chunks(acc, threads or os.cpu_count() or 1, progress)
     return _result(acc.result(), grid, n_photons, len(layers), bool(record_2d))
+
+
+def mci_text(stacks: dict[str, Stack], photons: int, grid: Grid = Grid(), comment: str = "") -> str:
+    """
+    An MCML 1.2 input file (``.mci``) with one run of ``photons`` on ``grid`` per stack, for MCML
+    itself or any program that reads its files (CUDAMCML, MCX's MCML mode, ``skinage mcml``).
+
+    Values are written in MCML's units (cm, cm^-1) and read back by the same parser as ``skinage
+    mcml`` uses before the text is returned [WJ92, ch. 9.1]. A semi-infinite last layer is written
+    1e8 cm thick, MCML's convention.
+
+    Parameters
+    ----------
+    stacks
+        Output file name of each run (``name.mco``) to its planar stack (mm, mm^-1).
+    photons
+        Photon packets per run, in [1, 2^40].
+    grid
+        Tally grid of every run (MCML's counts are at most 32767 each).
+    comment
+        Text for the file's first lines, each written after '#'.
+
+    Returns
+    -------
+    str
+        The file's text.
+
+    Raises
+    ------
+    SkinageValueError
+        For what MCML cannot hold (a corrugated interface, g < 0, counts beyond its limits, a
+        repeated or empty output name), naming the field.
+
+    References
+    ----------
+    [WJ92] Wang & Jacques (1992), the MCML manual, ch. 9.1 (file of input data).
+    """
+    if not isinstance(grid, Grid):
+        raise SkinageValueError("grid", grid, "a skinage.transport.Grid")
+    runs = []
+    for name, stack in stacks.items():
+        if not isinstance(stack, Stack):
+            raise SkinageValueError(f"stacks[{name!r}]", stack, "a skinage.transport.Stack")
+        runs.append((str(name), *stack._core_args()))
+    if not runs:
+        raise SkinageValueError("stacks", "{}", "at least one stack")
+    return _core.mci_text(runs, photons=_count("photons", photons), grid=grid._core_args(), comment=str(comment))
 
 
 def _run_chunks(acc: Any, threads: int, progress: bool) -> None:

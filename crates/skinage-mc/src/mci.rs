@@ -1,4 +1,4 @@
-//! Reader of MCML 1.2.x input files (`.mci`).
+//! Reader and writer of MCML 1.2.x input files (`.mci`).
 //!
 //! The format is the one of the MCML manual [WJ92, ch. 9.1 "File of input data"]: a file
 //! version ("1.0"), the number of runs, then per run: output file name and format (A/B),
@@ -9,7 +9,8 @@
 //!
 //! MCML works in cm and cm^-1; skinage in mm and mm^-1. [`McmlRun`] keeps the values as the
 //! file gives them (so `.mco` output can echo them, as MCML does) and [`McmlRun::to_mm`] is
-//! the one place where they are converted.
+//! the one place where they are converted; [`McmlRun::from_mm`] is its inverse, and [`write`]
+//! the file's text, which [`parse`] and MCML 1.2 itself read back.
 //!
 //! Every error names the line, the field and the accepted range, e.g.
 //! `line 12: layer 2 g=1.3 is outside the accepted range: [0, 1)`. The parser never panics
@@ -107,6 +108,80 @@ impl McmlRun {
         let grid = Grid { dz_mm: self.dz_cm * MM_PER_CM, nz: self.nz, dr_mm: self.dr_cm * MM_PER_CM, nr: self.nr, na: self.na };
         Ok((stack, grid))
     }
+
+    /// A run of `photons` through `stack` on `grid` in MCML units, the inverse of
+    /// [`McmlRun::to_mm`]. A semi-infinite last layer is written 1e8 cm thick, MCML's convention
+    /// [WJ92 §9.1 item 9]. MCML has no corrugated interface and no g < 0, so those are refused
+    /// (naming the interface or layer); every other limit is checked by [`write`].
+    pub fn from_mm(output_name: &str, photons: u64, stack: &Stack, grid: &Grid) -> Result<Self, InputError> {
+        if let Some(i) = stack.interfaces().iter().position(|s| *s != Interface::Planar) {
+            return Err(InputError::out_of_range(format!("interfaces[{i}]"), "corrugated", "planar (MCML has no corrugated interfaces)"));
+        }
+        if let Some((i, l)) = stack.layers().iter().enumerate().find(|(_, l)| l.g < 0.0) {
+            return Err(InputError::out_of_range(format!("layers[{i}].g"), l.g, "[0, 1) (MCML's range)"));
+        }
+        let layers = stack
+            .layers()
+            .iter()
+            .map(|l| McmlLayer {
+                n: l.eta,
+                mua_per_cm: l.mu_a_per_mm * MM_PER_CM,
+                mus_per_cm: l.mu_s_per_mm * MM_PER_CM,
+                g: l.g,
+                d_cm: if l.thickness_mm.is_finite() { l.thickness_mm / MM_PER_CM } else { SEMI_INFINITE_CM },
+            })
+            .collect();
+        Ok(Self {
+            output_name: output_name.to_string(),
+            line: 0,
+            photons,
+            dz_cm: grid.dz_mm / MM_PER_CM,
+            dr_cm: grid.dr_mm / MM_PER_CM,
+            nz: grid.nz,
+            nr: grid.nr,
+            na: grid.na,
+            n_above: stack.eta_above(),
+            layers,
+            n_below: stack.eta_below(),
+        })
+    }
+}
+
+/// Thickness MCML's manual gives a semi-infinite layer, cm [WJ92 §9.1 item 9].
+pub const SEMI_INFINITE_CM: f64 = 1e8;
+
+/// The text of a `.mci` file holding `runs`, laid out as the MCML manual's sample file [WJ92
+/// §9.1], with `comment` (one line or several) at the top. The text is parsed back before it is
+/// returned, so what [`parse`] refuses (counts beyond MCML's `short`, a repeated output name, an
+/// empty name) is refused here, with the line it would have on disk.
+pub fn write(runs: &[McmlRun], comment: &str) -> Result<String, InputError> {
+    use std::fmt::Write;
+    let mut t = String::new();
+    for line in comment.lines() {
+        let _ = writeln!(t, "# {line}");
+    }
+    let _ = writeln!(t, "1.0\t# file version\n{}\t# number of runs", runs.len());
+    for (k, r) in runs.iter().enumerate() {
+        let _ = writeln!(t, "\n# run {}\n{} A\t# output file name, ASCII", k + 1, r.output_name);
+        let _ = writeln!(t, "{}\t# number of photons", r.photons);
+        let _ = writeln!(t, "{} {}\t# dz, dr (cm)", num(r.dz_cm), num(r.dr_cm));
+        let _ = writeln!(t, "{} {} {}\t# nz, nr, na", r.nz, r.nr, r.na);
+        let _ = writeln!(t, "{}\t# number of layers\n{}\t# n of the medium above", r.layers.len(), num(r.n_above));
+        let _ = writeln!(t, "# n mua mus g d (cm^-1, cm), one line per layer");
+        for l in &r.layers {
+            let _ = writeln!(t, "{} {} {} {} {}", num(l.n), num(l.mua_per_cm), num(l.mus_per_cm), num(l.g), num(l.d_cm));
+        }
+        let _ = writeln!(t, "{}\t# n of the medium below", num(r.n_below));
+    }
+    parse(&t)?;
+    Ok(t)
+}
+
+/// A real as the shortest text that reads back to it; in exponent form where the plain one
+/// would be long (MCML reads each line into a buffer of 256 characters).
+fn num(v: f64) -> String {
+    let plain = v.to_string();
+    if plain.len() <= 20 { plain } else { format!("{v:e}") }
 }
 
 /// Parses the text of a `.mci` file into its runs. Checks everything MCML checks and more

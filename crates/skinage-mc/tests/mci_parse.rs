@@ -1,7 +1,8 @@
 //! `.mci` parsing: the MCML manual's file structure, the cm -> mm conversion against values
 //! computed by hand, and one error message per malformed field [WJ92 ch. 9.1].
 
-use skinage_mc::mci::{parse, McmlLayer};
+use skinage_mc::mci::{parse, write, McmlLayer, McmlRun};
+use skinage_mc::{Grid, Interface, Layer, Stack};
 
 const SAMPLE: &str = include_str!("../../../tests/data/mcml_manual_sample.mci");
 
@@ -159,4 +160,67 @@ fn structure_errors_name_their_line() {
         message(&two.join("\n")),
         "line 12: output file name=out.mco is outside the accepted range: a name not used by an earlier run (line 3 writes out.mco)"
     );
+}
+
+// Writing (`McmlRun::from_mm`, `write`): what is written reads back as what was meant.
+
+#[test]
+fn the_manual_sample_written_again_parses_to_the_same_runs() {
+    // The MCML manual's own file [WJ92 §9.1], parsed, written and parsed again: every value and
+    // name as in the original (only the line numbers of the new layout differ).
+    let runs = parse(SAMPLE).unwrap();
+    let again = parse(&write(&runs, "the manual's sample").unwrap()).unwrap();
+    assert_eq!(again.len(), runs.len());
+    for (a, b) in again.iter().zip(&runs) {
+        assert_eq!(McmlRun { line: b.line, ..a.clone() }, *b);
+    }
+}
+
+#[test]
+fn a_stack_in_mm_becomes_the_same_stack_through_a_file() {
+    let layers = vec![
+        Layer { eta: 1.53, mu_a_per_mm: 0.2, mu_s_per_mm: 6.0, g: 0.0, thickness_mm: 0.02 },
+        Layer { eta: 1.34, mu_a_per_mm: 1e-7, mu_s_per_mm: 0.0, g: 0.9, thickness_mm: 0.08 },
+        Layer { eta: 1.44, mu_a_per_mm: 0.03, mu_s_per_mm: 1.5, g: 0.5, thickness_mm: f64::INFINITY },
+    ];
+    let stack = Stack::new(layers, 1.0, 1.33, vec![Interface::Planar; 2]).unwrap();
+    let grid = Grid { dz_mm: 0.004, nz: 2000, dr_mm: 0.01, nr: 1000, na: 1 };
+    let run = McmlRun::from_mm("skin_550nm.mco", 100_000, &stack, &grid).unwrap();
+    // Hand-computed MCML units: 0.2 mm^-1 = 2 cm^-1, 0.02 mm = 0.002 cm, dz 0.004 mm = 4e-4 cm;
+    // the semi-infinite layer is 1e8 cm thick (MCML's convention).
+    assert!(close(run.layers[0].mua_per_cm, 2.0) && close(run.layers[0].d_cm, 0.002) && close(run.dz_cm, 4e-4), "{run:?}");
+    assert_eq!(run.layers[2].d_cm, 1e8);
+    let text = write(&[run], "skinage test\nsecond comment line").unwrap();
+    assert!(text.starts_with("# skinage test\n# second comment line\n"), "{text}");
+    let back = parse(&text).unwrap();
+    let (stack_back, grid_back) = back[0].to_mm().unwrap();
+    assert_eq!((back[0].photons, back[0].output_name.as_str()), (100_000, "skin_550nm.mco"));
+    assert_eq!((grid_back.nz, grid_back.nr, grid_back.na), (2000, 1000, 1));
+    assert!(close(grid_back.dz_mm, 0.004) && close(grid_back.dr_mm, 0.01));
+    assert_eq!((stack_back.eta_above(), stack_back.eta_below()), (1.0, 1.33));
+    for (a, b) in stack_back.layers().iter().zip(stack.layers()).take(2) {
+        assert!(close(a.mu_a_per_mm, b.mu_a_per_mm) && close(a.mu_s_per_mm, b.mu_s_per_mm) && close(a.thickness_mm, b.thickness_mm), "{a:?} {b:?}");
+        assert_eq!((a.eta, a.g), (b.eta, b.g));
+    }
+    assert_eq!(stack_back.layers()[2].thickness_mm, 1e9);
+}
+
+#[test]
+fn what_mcml_cannot_hold_is_refused_with_its_name() {
+    let layer = Layer { eta: 1.4, mu_a_per_mm: 0.1, mu_s_per_mm: 10.0, g: 0.0, thickness_mm: 1.0 };
+    let grid = Grid { dz_mm: 0.01, nz: 10, dr_mm: 0.01, nr: 10, na: 1 };
+    let wavy = Interface::Sinusoidal { amplitude_mm: 0.04, period_x_mm: 0.15, period_y_mm: 0.15, phase_x: 0.0, phase_y: 0.0 };
+    let corrugated = Stack::new(vec![layer; 2], 1.0, 1.0, vec![wavy]).unwrap();
+    let err = McmlRun::from_mm("a.mco", 10, &corrugated, &grid).unwrap_err().to_string();
+    assert_eq!(err, "interfaces[0]=corrugated is outside the accepted range: planar (MCML has no corrugated interfaces)");
+    let backward = Stack::new(vec![Layer { g: -0.5, ..layer }], 1.0, 1.0, vec![]).unwrap();
+    let err = McmlRun::from_mm("a.mco", 10, &backward, &grid).unwrap_err().to_string();
+    assert_eq!(err, "layers[0].g=-0.5 is outside the accepted range: [0, 1) (MCML's range)");
+    let planar = Stack::new(vec![layer], 1.0, 1.0, vec![]).unwrap();
+    let wide = Grid { nr: 40_000, ..grid };
+    let err = write(&[McmlRun::from_mm("a.mco", 10, &planar, &wide).unwrap()], "").unwrap_err().to_string();
+    assert!(err.contains("nr=40000 is outside the accepted range: an integer in [1, 32767]"), "{err}");
+    let run = McmlRun::from_mm("a.mco", 10, &planar, &grid).unwrap();
+    let err = write(&[run.clone(), run], "").unwrap_err().to_string();
+    assert!(err.contains("output file name=a.mco"), "{err}");
 }

@@ -1,17 +1,41 @@
-//! Binding of the MCML file runner (`skinage_mc::mcml::run_file`), used by `skinage mcml`.
+//! Binding of the MCML file runner (`skinage_mc::mcml::run_file`), used by `skinage mcml`, and of
+//! the `.mci` writer (`skinage_mc::mci::write`), used by `skinage optics --mci`.
 use std::ops::ControlFlow;
 use std::path::PathBuf;
 
 use pyo3::exceptions::{PyOSError, PyRuntimeError};
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
+use skinage_mc::mci::{write, McmlRun};
 use skinage_mc::mcml::{run_file, Event, McmlError};
 use skinage_mc::RunResult;
 
-use crate::error::to_py_err;
+use crate::convert::{self, GridTuple, InterfaceTuple, LayerTuple};
+use crate::error::{to_py_err, ToPyResult};
 
 pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
-    m.add_function(wrap_pyfunction!(mcml_run_file, m)?)
+    m.add_function(wrap_pyfunction!(mcml_run_file, m)?)?;
+    m.add_function(wrap_pyfunction!(mci_text, m)?)
+}
+
+/// The text of an MCML 1.2 `.mci` file: one run of `photons` on `grid` per
+/// (output name, layers, eta_above, eta_below, interfaces) in `runs`, units mm and mm^-1 as the
+/// engine takes them (written in MCML's cm and cm^-1), with `comment` at the top.
+/// Raises SkinageValueError for what MCML cannot hold (a corrugated interface, g < 0, counts
+/// beyond its limits), naming the field.
+#[pyfunction]
+#[pyo3(signature = (runs, *, photons, grid, comment))]
+fn mci_text(runs: Vec<(String, Vec<LayerTuple>, f64, f64, Vec<InterfaceTuple>)>, photons: u64, grid: GridTuple, comment: &str) -> PyResult<String> {
+    let grid = convert::grid(grid);
+    let runs = runs
+        .iter()
+        .map(|(name, layers, eta_above, eta_below, interfaces)| {
+            let stack = convert::stack(layers, *eta_above, *eta_below, interfaces)?;
+            McmlRun::from_mm(name, photons, &stack, &grid)
+        })
+        .collect::<Result<Vec<_>, _>>()
+        .to_py()?;
+    write(&runs, comment).to_py()
 }
 
 /// Runs every run of an MCML `.mci` file and writes each run's `.mco`; returns the paths.

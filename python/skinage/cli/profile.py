@@ -1,8 +1,9 @@
-"""``skinage profile`` and ``skinage compare``: the subject through model and transport to renderer-ready files.
+"""``skinage profile``, ``skinage compare`` and ``skinage mci``: the subject through model and transport.
 
 ``profile`` writes one folder (see :func:`skinage.pipeline.write_profile`); ``compare`` runs one person at
 several ages and writes a folder per age plus ``compare.png`` (profiles, spectra and sRGB swatches overlaid,
-[IG15] Figs. 9 and 10) and ``compare.json`` (a summary per age).
+[IG15] Figs. 9 and 10) and ``compare.json`` (a summary per age); ``mci`` writes the profile's runs, with a
+planar DEJ, as an MCML input file (:func:`skinage.pipeline.mci_text`).
 """
 
 from __future__ import annotations
@@ -169,3 +170,34 @@ def compare(
     (out / "compare.json").write_text(json.dumps({"subjects": summary}, indent=2) + "\n")
     if not quiet:
         console.print(f"comparison -> {out / 'compare.png'}")
+
+
+@app.command()
+def mci(
+    out: Annotated[Path, typer.Option("--out", metavar="FILE.mci", help="The MCML input file to write.")],
+    age: AgeOption = DEFAULT_SUBJECT.age_years,
+    sex: SexOption = DEFAULT_SUBJECT.sex,
+    skin_type: SkinTypeOption = DEFAULT_SUBJECT.skin_type,
+    site: SiteOption = DEFAULT_SUBJECT.site,
+    xi: XiOption = DEFAULT_SUBJECT.xi,
+    melanin_fraction: MelaninFractionOption = None,
+    blood_fraction_pd: BloodFractionPdOption = None,
+    blood_fraction_rd: BloodFractionRdOption = None,
+    layers: LayersOption = 5,
+    set_values: SetOption = None,
+    photons: PhotonsOption = DEFAULT_PHOTONS,
+    wavelengths: WavelengthsOption = DEFAULT_WAVELENGTHS,
+    radius_max: RadiusMaxOption = DEFAULT_RADIUS_MAX_MM,
+    depth_bins: Annotated[int, typer.Option("--depth-bins", help="Depth bins over the stack, 1-2000 (MCML writes "
+                                            "1000 x this many A(r,z) values per run).", rich_help_panel=RUN)] = 2000,
+) -> None:
+    """The profile's runs with a planar DEJ as an MCML input file: one run per wavelength, for MCML or skinage mcml."""
+    from skinage import pipeline
+
+    subject, overrides, n_layers = subject_from_options(
+        age, sex, skin_type, site, xi, melanin_fraction, blood_fraction_pd, blood_fraction_rd, layers, set_values
+    )
+    if out.is_dir() or not out.parent.is_dir():
+        raise SkinageValueError("out", str(out), "a file path in an existing folder")
+    text = pipeline.mci_text(subject, overrides, n_layers, wavelengths, photons, radius_max, depth_bins, name=out.stem)
+    out.write_text(text)
