@@ -18,6 +18,9 @@ pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(mci_text, m)?)
 }
 
+/// One run as Python passes it: (output name, layers, eta_above, eta_below, interfaces).
+type RunTuple = (String, Vec<LayerTuple>, f64, f64, Vec<InterfaceTuple>);
+
 /// The text of an MCML 1.2 `.mci` file: one run of `photons` on `grid` per
 /// (output name, layers, eta_above, eta_below, interfaces) in `runs`, units mm and mm^-1 as the
 /// engine takes them (written in MCML's cm and cm^-1), with `comment` at the top.
@@ -25,7 +28,7 @@ pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
 /// beyond its limits), naming the field.
 #[pyfunction]
 #[pyo3(signature = (runs, *, photons, grid, comment))]
-fn mci_text(runs: Vec<(String, Vec<LayerTuple>, f64, f64, Vec<InterfaceTuple>)>, photons: u64, grid: GridTuple, comment: &str) -> PyResult<String> {
+fn mci_text(runs: Vec<RunTuple>, photons: u64, grid: GridTuple, comment: &str) -> PyResult<String> {
     let grid = convert::grid(grid);
     let runs = runs
         .iter()
