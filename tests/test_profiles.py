@@ -20,6 +20,7 @@ from skinage.profiles import (
     gaussian_ring_fraction,
     rgb_profile,
 )
+from skinage.profiles import _projected_residual
 
 EDGES_MM = np.linspace(0.0, 10.0, 1001)  # dr = 0.01 mm to 10 mm: SCIENCE.md section 8's suggested grid
 AREAS_MM2 = np.pi * np.diff(EDGES_MM**2)
@@ -142,6 +143,28 @@ class TestSixGaussians:
         np.testing.assert_allclose(
             fit.profile_per_mm2(mid)[100:], fit.ring_fraction_rgb(EDGES_MM)[100:] / AREAS_MM2[100:, None], rtol=1e-3
         )
+
+    def test_projected_jacobian_matches_central_differences(self):
+        # [GP73]'s derivative of the NNLS-projected residual against a different method: central
+        # differences of the residual itself (step 1e-6 in log v: truncation ~1e-12, rounding ~1e-10).
+        # The data mix Gaussians of other variances plus a channel the first column cannot serve, so
+        # some weights sit at zero (columns without derivative) and the residual is far from zero.
+        rings = gaussian_ring_fraction(EDGES_MM, [0.002, 0.03, 0.4, 2.0, 9.0, 30.0]) @ np.array(
+            [[0.3, 0.0, 0.1], [0.2, 0.5, 0.0], [0.0, 0.2, 0.3], [0.1, 0.1, 0.2], [0.2, 0.0, 0.1], [0.05, 0.0, 0.3]]
+        )
+        log_v = np.log([0.006, 0.05, 0.3, 1.1, 3.5, 12.0])
+        residual, jacobian = _projected_residual(EDGES_MM, rings, log_v)
+        assert np.abs(residual).max() > 1e-3  # not at a fit
+        step = 1e-6
+        numeric = np.stack(
+            [
+                (_projected_residual(EDGES_MM, rings, log_v + step * e)[0]
+                 - _projected_residual(EDGES_MM, rings, log_v - step * e)[0]) / (2 * step)
+                for e in np.eye(6)
+            ],
+            axis=1,
+        )  # fmt: skip
+        np.testing.assert_allclose(jacobian, numeric, atol=1e-7 * np.abs(numeric).max())
 
     def test_rejects_bad_start(self):
         rings = gaussian_ring_fraction(EDGES_MM, DEON_2007_VARIANCE_MM2) @ np.full((6, 3), 0.1)

@@ -34,6 +34,8 @@ References
 [CB15] Christensen & Burley (2015) "Approximate Reflectance Profiles for Efficient Subsurface
        Scattering", Pixar Technical Memo 15-04: normalised diffusion profile and its CDF.
 [LH74] Lawson & Hanson (1974) Solving Least Squares Problems, ch. 23 (NNLS; scipy.optimize.nnls).
+[GP73] Golub & Pereyra (1973) SIAM J. Numer. Anal. 10:413, "The differentiation of pseudo-inverses and
+       nonlinear least squares problems whose variables separate" (variable projection, its Jacobian).
 """
 
 from __future__ import annotations
@@ -331,6 +333,34 @@ def _nnls_weights(basis: NDArray, data: NDArray) -> NDArray:
     return np.stack([nnls(basis, data[:, c])[0] for c in range(data.shape[1])], axis=1)
 
 
+def _projected_residual(edges: NDArray, data: NDArray, log_v: NDArray) -> tuple[NDArray, NDArray]:
+    """
+    Residual r = B W - D of the six-Gaussian fit at log-variances ``log_v``, with W the NNLS weights
+    [LH74], stacked as ``(B W - D).ravel()``, and its exact Jacobian with respect to ``log_v`` [GP73].
+
+    For channel c with positive weights on the columns P, r_c = -(I - Q Q^T) d_c where Q R = B_P, and
+    d r_c / d theta_k = P_perp (d b_k) w_kc - Q R^-T e_k (d b_k^T r_c) for k in P [GP73, Eq. 4.12 with one
+    column per parameter]; a column at zero weight stays at zero for small changes, so it has no
+    derivative. d b_k / d log v_k is the ring integral of v d/dv of the Gaussian's CDF term:
+    diff(-exp(-r^2 / 2v) r^2 / 2v) over the ring edges.
+    """
+    half_r2_over_v = (edges**2)[:, None] / (2.0 * np.exp(log_v)[None, :])
+    cdf = np.exp(-half_r2_over_v)
+    basis, d_basis = np.diff(-cdf, axis=0), np.diff(-cdf * half_r2_over_v, axis=0)
+    weights = _nnls_weights(basis, data)
+    residual = basis @ weights - data
+    jacobian = np.zeros((data.shape[0], data.shape[1], log_v.size))
+    for c in range(data.shape[1]):
+        active = np.flatnonzero(weights[:, c] > 0.0)
+        if active.size == 0:
+            continue
+        q, r = np.linalg.qr(basis[:, active])
+        moved = d_basis[:, active] * weights[active, c]
+        along = d_basis[:, active].T @ residual[:, c]
+        jacobian[:, c, active] = moved - q @ (q.T @ moved) - q @ np.linalg.solve(r.T, np.diag(along))
+    return residual.ravel(), jacobian.reshape(-1, log_v.size)
+
+
 def fit_six_gaussians(
     profile: RgbProfile, initial_variance_mm2: ArrayLike = INITIAL_VARIANCE_MM2
 ) -> GaussianFit:
@@ -339,7 +369,8 @@ def fit_six_gaussians(
 
     Variable projection: for fixed variances the weights are the NNLS solution per channel [LH74]; the
     six log-variances are found by a bounded nonlinear least-squares search (scipy ``least_squares``,
-    trust-region reflective) on the stacked residuals of the three channels. The residual is on ring
+    trust-region reflective, with the exact Jacobian of the projected residual [GP73]) on the stacked
+    residuals of the three channels. The residual is on ring
     fractions, i.e. on 2 pi r R(r) dr (module Conventions). Each channel is scaled by its norm, so the
     search minimises the sum over channels of the squared relative errors reported as ``fit_error``.
     A channel that is negative overall (monochromatic light outside the sRGB gamut) gets zero weights
@@ -363,7 +394,7 @@ def fit_six_gaussians(
 
     References
     ----------
-    [dL07] section 14.4; [LH74]; SCIENCE.md section 8.
+    [dL07] section 14.4; [LH74]; [GP73]; SCIENCE.md section 8.
     """
     v0 = np.asarray(initial_variance_mm2, dtype=float)
     if v0.shape != (6,) or not np.all(v0 > 0):
@@ -377,11 +408,19 @@ def fit_six_gaussians(
     log_bounds = (np.log(0.1 * edges[1] ** 2), np.log((10.0 * edges[-1]) ** 2))
     x0 = np.clip(np.log(v0), log_bounds[0] + 1e-9, log_bounds[1] - 1e-9)
 
-    def residuals(log_v: NDArray) -> NDArray:
-        basis = gaussian_ring_fraction(edges, np.exp(log_v))
-        return (basis @ _nnls_weights(basis, data) - data).ravel()
+    last: dict[bytes, tuple[NDArray, NDArray]] = {}  # the search asks for r, then J, at the same point
 
-    search = least_squares(residuals, x0, bounds=log_bounds, method="trf", ftol=1e-12, xtol=1e-12, gtol=1e-12)
+    def residual_and_jacobian(log_v: NDArray) -> tuple[NDArray, NDArray]:
+        key = log_v.tobytes()
+        if key not in last:
+            last.clear()
+            last[key] = _projected_residual(edges, data, log_v)
+        return last[key]
+
+    search = least_squares(
+        lambda x: residual_and_jacobian(x)[0], x0, jac=lambda x: residual_and_jacobian(x)[1], bounds=log_bounds,
+        method="trf", ftol=1e-12, xtol=1e-12, gtol=1e-12,
+    )  # fmt: skip
     variance = np.exp(np.sort(search.x))
     basis = gaussian_ring_fraction(edges, variance)
     weights = _nnls_weights(basis, profile.ring_fraction_rgb)

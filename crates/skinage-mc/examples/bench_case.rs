@@ -3,8 +3,11 @@
 //! `case` is `issue3` (the default) or `skin400`: the model's default subject (SCIENCE.md §9b) at
 //! 400 nm as `skinage.pipeline.profile` builds it, where photons die near the junction and its
 //! cost is highest (docs/transport.md); its phases are left at zero, which the cost does not
-//! depend on.
+//! depend on. A `case` ending in `.mci` runs every run of that MCML file, `photons` shared among
+//! them, with the junction of the model's default subject (A 0.0417 mm, Λ 0.15 mm) below layer 2
+//! when corrugated: with the file of `skinage mci --depth-bins 20`, the whole profile's workload.
 use skinage_mc::config::{Grid, RunConfig};
+use skinage_mc::mci;
 use skinage_mc::stack::{Interface, Layer, Stack};
 
 fn main() {
@@ -13,6 +16,9 @@ fn main() {
     let corrugated = a.get(2).is_some_and(|s| s == "1");
     let threads: usize = a.get(3).map_or(1, |s| s.parse().unwrap());
     let case = a.get(4).map_or("issue3", String::as_str);
+    if case.ends_with(".mci") {
+        return run_file(case, photons, corrugated, threads);
+    }
     let l = |eta, mu_a_per_mm, mu_s_per_mm, thickness_mm| Layer { eta, mu_a_per_mm, mu_s_per_mm, g: 0.0, thickness_mm };
     let (layers, amplitude_mm) = match case {
         "issue3" => (vec![l(1.53, 0.2, 6.0, 0.02), l(1.34, 0.8, 6.0, 0.08), l(1.395, 0.25, 3.5, 0.18), l(1.39, 0.15, 3.0, 1.82), l(1.44, 0.03, 1.5, 5.9)], 0.04),
@@ -32,4 +38,24 @@ fn main() {
     let r = skinage_mc::run(&stack, &cfg).unwrap();
     let s = t.elapsed().as_secs_f64();
     println!("{:.3e} photons/s  Rd {:.6} T {:.6} A {:.6}", photons as f64 / s, r.r_diffuse, r.t_total, r.a_total);
+}
+
+fn run_file(path: &str, photons: u64, corrugated: bool, threads: usize) {
+    let runs = mci::parse(&std::fs::read_to_string(path).unwrap()).unwrap();
+    let dej = Interface::Sinusoidal { amplitude_mm: 0.0417, period_x_mm: 0.15, period_y_mm: 0.15, phase_x: 0.0, phase_y: 0.0 };
+    let (mut seconds, mut rd) = (0.0, 0.0);
+    for run in &runs {
+        let (planar, grid) = run.to_mm().unwrap();
+        let mut interfaces = planar.interfaces().to_vec();
+        if corrugated {
+            interfaces[1] = dej;
+        }
+        let stack = Stack::new(planar.layers().to_vec(), planar.eta_above(), planar.eta_below(), interfaces).unwrap();
+        let mut cfg = RunConfig::new(photons / runs.len() as u64, 1, grid);
+        cfg.threads = Some(threads);
+        let t = std::time::Instant::now();
+        rd += skinage_mc::run(&stack, &cfg).unwrap().r_diffuse;
+        seconds += t.elapsed().as_secs_f64();
+    }
+    println!("{:.3e} photons/s  {} runs, sum of Rd {:.9}", photons as f64 / seconds, runs.len(), rd);
 }
