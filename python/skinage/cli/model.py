@@ -183,11 +183,11 @@ def optics(
 ) -> None:
     """Per-layer absorption mu_a and reduced scattering mu_s' (mm^-1) on a wavelength grid."""
     if csv_path is not None:
-        _check_output_file("csv", csv_path)
+        check_output_file("csv", csv_path)
     if plot_path is not None:
         from matplotlib.backend_bases import FigureCanvasBase
 
-        _check_output_file("plot", plot_path, FigureCanvasBase.get_supported_filetypes())
+        check_output_file("plot", plot_path, FigureCanvasBase.get_supported_filetypes())
     bio = _model(age, sex, skin_type, site, xi, melanin_fraction, blood_fraction_pd, blood_fraction_rd, layers, set_values)
     stack = optical_stack(bio, parse_wavelengths(wavelengths))
     if csv_path is not None:
@@ -233,7 +233,7 @@ def _print_optics(stack: OpticalStack) -> None:
         console.print(table)
 
 
-def _check_output_file(parameter: str, path: Path, formats: dict[str, str] | None = None) -> None:
+def check_output_file(parameter: str, path: Path, formats: dict[str, str] | None = None) -> None:
     """Before any work: ``path`` names a file (not a folder) in an existing folder, ending in one of ``formats``."""
     accepted = "a file path in an existing folder"
     if formats is not None:

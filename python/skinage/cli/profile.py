@@ -28,6 +28,7 @@ from skinage.cli.model import (
     SiteOption,
     SkinTypeOption,
     XiOption,
+    check_output_file,
     subject_from_options,
 )
 from skinage.errors import SkinageValueError
@@ -197,7 +198,6 @@ def mci(
     subject, overrides, n_layers = subject_from_options(
         age, sex, skin_type, site, xi, melanin_fraction, blood_fraction_pd, blood_fraction_rd, layers, set_values
     )
-    if out.is_dir() or not out.parent.is_dir():
-        raise SkinageValueError("out", str(out), "a file path in an existing folder")
+    check_output_file("out", out)
     text = pipeline.mci_text(subject, overrides, n_layers, wavelengths, photons, radius_max, depth_bins, name=out.stem)
     out.write_text(text)
