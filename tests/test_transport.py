@@ -168,5 +168,7 @@ def test_mci_text_refuses_what_mcml_cannot_hold():
         mci_text({"a.mco": Stack([Layer(0.1, 10.0, -0.5, 1.4, 1.0)])}, photons=10)
     with pytest.raises(SkinageValueError, match="stacks"):
         mci_text({}, photons=10)
+    with pytest.raises(SkinageValueError, match="stacks=.*mapping"):
+        mci_text([Stack([layer])], photons=10)
     with pytest.raises(SkinageValueError, match="photons"):
         mci_text({"a.mco": Stack([layer])}, photons=-1)

@@ -344,9 +344,10 @@ def _projected_residual(edges: NDArray, data: NDArray, log_v: NDArray) -> tuple[
     derivative. d b_k / d log v_k is the ring integral of v d/dv of the Gaussian's CDF term:
     diff(-exp(-r^2 / 2v) r^2 / 2v) over the ring edges.
     """
-    half_r2_over_v = (edges**2)[:, None] / (2.0 * np.exp(log_v)[None, :])
-    cdf = np.exp(-half_r2_over_v)
-    basis, d_basis = np.diff(-cdf, axis=0), np.diff(-cdf * half_r2_over_v, axis=0)
+    variance = np.exp(log_v)
+    half_r2_over_v = (edges**2)[:, None] / (2.0 * variance[None, :])
+    basis = gaussian_ring_fraction(edges, variance)
+    d_basis = np.diff(-np.exp(-half_r2_over_v) * half_r2_over_v, axis=0)
     weights = _nnls_weights(basis, data)
     residual = basis @ weights - data
     jacobian = np.zeros((data.shape[0], data.shape[1], log_v.size))

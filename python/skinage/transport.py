@@ -21,6 +21,7 @@ from __future__ import annotations
 import math
 import os
 import warnings
+from collections.abc import Mapping
 from dataclasses import dataclass, field
 from typing import Any
 
@@ -406,7 +407,7 @@ def run(
     return _result(acc.result(), grid, n_photons, len(layers), bool(record_2d))
 
 
-def mci_text(stacks: dict[str, Stack], photons: int, grid: Grid = Grid(), comment: str = "") -> str:
+def mci_text(stacks: Mapping[str, Stack], photons: int, grid: Grid = Grid(), comment: str = "") -> str:
     """
     An MCML 1.2 input file (``.mci``) with one run of ``photons`` on ``grid`` per stack, for MCML
     itself or any program that reads its files (CUDAMCML, MCX's MCML mode, ``skinage mcml``).
@@ -441,6 +442,8 @@ def mci_text(stacks: dict[str, Stack], photons: int, grid: Grid = Grid(), commen
     ----------
     [WJ92] Wang & Jacques (1992), the MCML manual, ch. 9.1 (file of input data).
     """
+    if not isinstance(stacks, Mapping):
+        raise SkinageValueError("stacks", stacks, "a mapping of output file names to skinage.transport.Stack")
     if not isinstance(grid, Grid):
         raise SkinageValueError("grid", grid, "a skinage.transport.Grid")
     runs = []

@@ -4,11 +4,14 @@
 //! 400 nm as `skinage.pipeline.profile` builds it, where photons die near the junction and its
 //! cost is highest (docs/transport.md); its phases are left at zero, which the cost does not
 //! depend on. A `case` ending in `.mci` runs every run of that MCML file, `photons` shared among
-//! them, with the junction of the model's default subject (A 0.0417 mm, Λ 0.15 mm) below layer 2
+//! them, with the junction of the model's default subject (A `SUBJECT_DEJ_AMPLITUDE_MM`, Λ 0.15 mm) below layer 2
 //! when corrugated: with the file of `skinage mci --depth-bins 20`, the whole profile's workload.
 use skinage_mc::config::{Grid, RunConfig};
 use skinage_mc::mci;
 use skinage_mc::stack::{Interface, Layer, Stack};
+
+/// The DEJ amplitude of the model's default subject (SCIENCE.md §9b), mm.
+const SUBJECT_DEJ_AMPLITUDE_MM: f64 = 0.0417;
 
 fn main() {
     let a: Vec<String> = std::env::args().collect();
@@ -22,7 +25,7 @@ fn main() {
     let l = |eta, mu_a_per_mm, mu_s_per_mm, thickness_mm| Layer { eta, mu_a_per_mm, mu_s_per_mm, g: 0.0, thickness_mm };
     let (layers, amplitude_mm) = match case {
         "issue3" => (vec![l(1.53, 0.2, 6.0, 0.02), l(1.34, 0.8, 6.0, 0.08), l(1.395, 0.25, 3.5, 0.18), l(1.39, 0.15, 3.0, 1.82), l(1.44, 0.03, 1.5, 5.9)], 0.04),
-        "skin400" => (vec![l(1.53, 0.2253, 10.245, 0.02), l(1.34, 5.359, 10.245, 0.08), l(1.395, 3.542, 8.386, 0.18), l(1.39, 1.714, 7.296, 1.82), l(1.44, 2.118, 1.787, 5.9)], 0.0417),
+        "skin400" => (vec![l(1.53, 0.2253, 10.245, 0.02), l(1.34, 5.359, 10.245, 0.08), l(1.395, 3.542, 8.386, 0.18), l(1.39, 1.714, 7.296, 1.82), l(1.44, 2.118, 1.787, 5.9)], SUBJECT_DEJ_AMPLITUDE_MM),
         other => panic!("case {other:?}: expected issue3 or skin400"),
     };
     let dej = if corrugated {
@@ -42,7 +45,7 @@ fn main() {
 
 fn run_file(path: &str, photons: u64, corrugated: bool, threads: usize) {
     let runs = mci::parse(&std::fs::read_to_string(path).unwrap()).unwrap();
-    let dej = Interface::Sinusoidal { amplitude_mm: 0.0417, period_x_mm: 0.15, period_y_mm: 0.15, phase_x: 0.0, phase_y: 0.0 };
+    let dej = Interface::Sinusoidal { amplitude_mm: SUBJECT_DEJ_AMPLITUDE_MM, period_x_mm: 0.15, period_y_mm: 0.15, phase_x: 0.0, phase_y: 0.0 };
     let (mut seconds, mut rd) = (0.0, 0.0);
     for run in &runs {
         let (planar, grid) = run.to_mm().unwrap();

@@ -1,5 +1,5 @@
 //! Binding of the MCML file runner (`skinage_mc::mcml::run_file`), used by `skinage mcml`, and of
-//! the `.mci` writer (`skinage_mc::mci::write`), used by `skinage optics --mci`.
+//! the `.mci` writer (`skinage_mc::mci::write`), used by `skinage mci`.
 use std::ops::ControlFlow;
 use std::path::PathBuf;
 
