@@ -46,7 +46,7 @@ from skinage.biophysics import Biophysics, Overrides, biophysics
 from skinage.colour import linear_srgb_to_hex, srgb_weights
 from skinage.errors import SkinageValueError
 from skinage.optics import DEFAULT_WAVELENGTHS, OpticalStack, optical_stack, parse_wavelengths
-from skinage.profiles import fit_burley, fit_six_gaussians, read_only_array, rgb_profile
+from skinage.profiles import BurleyFit, GaussianFit, RgbProfile, fit_burley, fit_six_gaussians, read_only_array, rgb_profile
 from skinage.results import ProfileResult
 from skinage.subject import Subject
 
@@ -57,6 +57,8 @@ __all__ = [
     "RADIUS_MAX_RANGE_MM",
     "ProgressCallback",
     "check_run_inputs",
+    "colour_and_fits",
+    "dej_corrugation",
     "profile",
     "tally_grid",
     "wavelength_grid",
@@ -105,7 +107,7 @@ def transport_stack(optics: OpticalStack, i: int, corrugation: transport.Corruga
     return transport.Stack(layers, eta_above=AMBIENT_ETA, eta_below=AMBIENT_ETA, interfaces=interfaces)
 
 
-def _corrugation(optics: OpticalStack, corrugated: bool, seed: int) -> transport.Corrugation | None:
+def dej_corrugation(optics: OpticalStack, corrugated: bool, seed: int) -> transport.Corrugation | None:
     """The DEJ surface of [IG15] Eq. 1, or None when planar (flag off, no DEJ, or zero amplitude)."""
     if not corrugated or optics.dej_interface_index is None or optics.dej.amplitude_mm <= 0.0:
         return None
@@ -201,7 +203,7 @@ def profile(
     srgb_weights(wl)  # checks the grid for the colour step before any photon is traced
     bio: Biophysics = biophysics(subject, overrides, n_layers)
     optics = optical_stack(bio, wl)
-    corrugation = _corrugation(optics, corrugated, seed)
+    corrugation = dej_corrugation(optics, corrugated, seed)
     grid = tally_grid(optics, radius_max_mm)
     runs = _run_wavelengths(optics, corrugation, on_progress, photons=photons, seed=seed, threads=threads, grid=grid)
     inputs = dict(subject=subject, overrides=overrides, n_layers=n_layers, corrugated=corrugated)
@@ -238,25 +240,41 @@ def _run_wavelengths(optics: OpticalStack, corrugation, on_progress: ProgressCal
     return runs
 
 
+def colour_and_fits(
+    wavelength_nm: NDArray, spectral_per_mm2: NDArray, overflow: NDArray, radius_edges_mm: NDArray, photons: int
+) -> tuple[RgbProfile, GaussianFit, BurleyFit]:
+    """
+    The linear-sRGB profile of a spectral profile Rd(lambda, r) (mm^-2, with the reflectance beyond the
+    last ring per wavelength) and its six-Gaussian and Burley fits.
+
+    Raises
+    ------
+    SkinageValueError
+        Naming ``radius_max_mm`` when a channel's light all leaves beyond the rings, or ``photons``
+        when a channel got no light at all.
+    """
+    rgb = rgb_profile(wavelength_nm, spectral_per_mm2, overflow, radius_edges_mm)
+    try:
+        return rgb, fit_six_gaussians(rgb), fit_burley(rgb)
+    except SkinageValueError as err:  # no light in a channel's rings: too few photons, or rings too small
+        if err.parameter != "profile":
+            raise
+        if np.any(rgb.albedo_rgb > 0.0):  # light left, but beyond the rings
+            raise SkinageValueError(
+                "radius_max_mm", float(radius_edges_mm[-1]), "a radius within which light leaves in every channel"
+            ) from None
+        raise SkinageValueError(
+            "photons", photons, "enough photons that light leaves within radius_max_mm in every channel"
+        ) from None
+
+
 def _assemble(inputs: dict, bio: Biophysics, optics: OpticalStack, corrugation, grid, runs: list) -> ProfileResult:
     """Stack the per-wavelength runs and derive colour and fits; ``inputs`` are the caller's arguments."""
     wl = optics.wavelength_nm
     radius_edges = grid.dr_mm * np.arange(grid.nr + 1)
     spectral = np.stack([r.rd_r_per_mm2 for r in runs])
     overflow = np.array([r.rd_r_overflow for r in runs])
-    rgb = rgb_profile(wl, spectral, overflow, radius_edges)
-    try:
-        gaussians, burley = fit_six_gaussians(rgb), fit_burley(rgb)
-    except SkinageValueError as err:  # no light in a channel's rings: too few photons, or rings too small
-        if err.parameter != "profile":
-            raise
-        if np.any(rgb.albedo_rgb > 0.0):  # light left, but beyond the rings
-            raise SkinageValueError(
-                "radius_max_mm", float(grid.dr_mm * grid.nr), "a radius within which light leaves in every channel"
-            ) from None
-        raise SkinageValueError(
-            "photons", inputs["photons"], "enough photons that light leaves within radius_max_mm in every channel"
-        ) from None
+    rgb, gaussians, burley = colour_and_fits(wl, spectral, overflow, radius_edges, inputs["photons"])
     return ProfileResult(
         **inputs,
         biophysics=bio.to_dict(),

@@ -1,0 +1,139 @@
+"""``skinage database build|verify|info``: the profile database over skin types, ages and exposure (docs/database.md)."""
+
+from __future__ import annotations
+
+import json
+import sys
+from pathlib import Path
+from typing import Annotated
+
+import typer
+
+from skinage.cli.app import app
+from skinage.cli.options import (
+    JsonOption,
+    LayersOption,
+    PlanarOption,
+    QuietOption,
+    RadiusMaxOption,
+    SeedOption,
+    WavelengthsOption,
+    as_number,
+    as_whole,
+)
+from skinage.errors import SkinageValueError
+
+database_app = typer.Typer(
+    name="database",
+    help="The profile database: every skin type x age x exposure (x sex x site) in one Zarr store.",
+    no_args_is_help=True,
+    rich_markup_mode=None,
+)
+app.add_typer(database_app)
+
+GRID = "Grid"
+DbArgument = Annotated[str, typer.Argument(metavar="DB", help="The database (a Zarr store folder).")]
+
+
+@database_app.command("build")
+def build_command(
+    out: Annotated[str, typer.Option("--out", metavar="DB.zarr", help="The store: new, or one to continue.")],
+    skin_types: Annotated[str, typer.Option("--skin-types", help="I-VI, or a list such as I,III,V.", rich_help_panel=GRID)] = "I-VI",
+    ages: Annotated[str, typer.Option("--ages", help="START:STOP:STEP or A,B,C in years, 20-80.", rich_help_panel=GRID)] = "20:80:10",
+    xi: Annotated[str, typer.Option("--xi", help="Exposure values, 0-1: A,B,C or START:STOP:STEP.", rich_help_panel=GRID)] = "0,0.5,1",
+    sexes: Annotated[str, typer.Option("--sexes", help="female, male or female,male.", rich_help_panel=GRID)] = "female",
+    sites: Annotated[str, typer.Option("--sites", help="Comma list of face, forearm, hand-back, palm.", rich_help_panel=GRID)] = "forearm",
+    layers: LayersOption = "5",
+    wavelengths: WavelengthsOption = "400:700:10",
+    photons: Annotated[str, typer.Option("--photons", metavar="N", help="Photon packets per run and wavelength.")] = "100000",
+    radius_max: RadiusMaxOption = "10",
+    seed: SeedOption = "1",
+    planar: PlanarOption = False,
+    no_reweight: Annotated[bool, typer.Option("--no-reweight", metavar=" ", help="Run every cell directly (no absorption reweighting).")] = False,
+    workers: Annotated[str | None, typer.Option("--workers", metavar="K", help="Run on a local Dask cluster of K worker processes.")] = None,
+    scheduler: Annotated[str | None, typer.Option("--scheduler", metavar="tcp://HOST:PORT", help="Run on an existing Dask cluster.")] = None,
+    dry_run: Annotated[bool, typer.Option("--dry-run", metavar=" ", help="Print the plan and an estimated time; compute nothing.")] = False,
+    quiet: QuietOption = False,
+) -> None:
+    """Compute every missing cell of the grid into DB.zarr (resumable: run the same command again)."""
+    from skinage.database import build as builder
+    from skinage.database.cells import Axes, parse_axis
+    from skinage.database.compute import Settings
+    from skinage.pipeline import wavelength_grid
+
+    axes = Axes(
+        skin_type=parse_axis("skin_type", skin_types), age=parse_axis("age", ages), xi=parse_axis("xi", xi),
+        sex=parse_axis("sex", sexes), site=parse_axis("site", sites),
+    )  # fmt: skip
+    settings = Settings(
+        n_layers=as_whole(layers), wavelength_nm=tuple(wavelength_grid(wavelengths).tolist()),
+        photons=as_whole(photons), radius_max_mm=as_number(radius_max), seed=as_whole(seed),
+        corrugated=not planar, reweight=not no_reweight,
+    )  # fmt: skip
+    n_workers = None if workers is None else as_whole(workers)
+    if isinstance(n_workers, str):
+        raise SkinageValueError("--workers", workers, "a whole number in [1, 1024]")
+    path = Path(out)
+    if dry_run:
+        plan = builder.dry_run(path, axes, settings)
+        estimate = builder.estimate_seconds(axes, settings, plan)
+        lines = {
+            "cells": plan.cells, "complete": plan.complete, "to compute": plan.cells - plan.complete,
+            "scattering groups": plan.groups, "groups to run": plan.groups_to_run,
+            "transport runs": plan.transport_runs, "photons per run": settings.photons,
+            "estimated time": f"{estimate['total_s']:.0f} s on this machine (transport {estimate['transport_s']:.0f} s, "
+                              f"colour and fits {estimate['fits_s']:.0f} s)",
+        }  # fmt: skip
+        for key, value in lines.items():
+            typer.echo(f"{key}: {value}")
+        return
+    with _progress(quiet) as on_progress:
+        plan = builder.build(path, axes, settings, workers=n_workers, scheduler=scheduler, on_progress=on_progress)
+    if not quiet:
+        typer.echo(f"{plan.cells - plan.complete} cells computed, {plan.complete} already complete, "
+                   f"{plan.groups_to_run} of {plan.groups} scattering groups run -> {path}")
+
+
+def _progress(quiet: bool):
+    """A progress bar over cells with the time remaining, on a terminal's stderr only."""
+    import contextlib
+
+    from rich.console import Console
+    from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeRemainingColumn
+
+    @contextlib.contextmanager
+    def bar():
+        stderr = Console(stderr=True)
+        columns = (TextColumn("[bold]cells[/]"), BarColumn(), MofNCompleteColumn(), TimeRemainingColumn())
+        with Progress(*columns, console=stderr, transient=True, disable=quiet or not stderr.is_terminal) as progress:
+            task = progress.add_task("", total=None)
+            yield lambda done, total: progress.update(task, completed=done, total=total)
+
+    return bar()
+
+
+@database_app.command("verify")
+def verify_command(db: DbArgument) -> None:
+    """Check every cell (present, finite, energy balance, integrals, schema); exit 1 naming each problem."""
+    from skinage.database.build import verify
+
+    problems = verify(Path(db))
+    for line in problems:
+        typer.echo(line, err=True)
+    if problems:
+        raise typer.Exit(1)
+    typer.echo(f"{db}: every cell complete and consistent")
+
+
+@database_app.command("info")
+def info_command(db: DbArgument, json_out: JsonOption = False) -> None:
+    """The grid, the run settings, the version and how many cells are complete."""
+    from skinage.database.build import info
+
+    data = info(Path(db))
+    if json_out:
+        json.dump(data, sys.stdout, indent=2)
+        sys.stdout.write("\n")
+        return
+    for key, value in data.items():
+        typer.echo(f"{key}: {value}")
