@@ -108,7 +108,7 @@ def test_exit_tallies_without_reweighting_equal_the_engines_own():
     grid = tally_grid(optics, settings.radius_max_mm)
     stack = transport_stack(optics, 1, dej_corrugation(optics, True, 3))
     run = transport.run(stack, photons=5000, seed=11, grid=grid, record_exits=True)
-    t = exit_tallies(run.exits, np.zeros(5), grid, 5000)
+    t = exit_tallies(run.exits, np.zeros(5), grid, 5000)[0]
     np.testing.assert_allclose(t["reflectance_diffuse"], run.r_diffuse, rtol=1e-12)
     np.testing.assert_allclose(t["transmittance_total"], run.t_total, rtol=1e-12, atol=1e-15)
     np.testing.assert_allclose(t["reflectance_diffuse_stderr"], run.r_diffuse_stderr, rtol=1e-9)

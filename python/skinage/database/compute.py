@@ -32,7 +32,7 @@ References
 ----------
 [IG15] Iglesias-Guitian et al. (2015) Comput. Graph. Forum 34(2), section 5 (the database).
 [WJZ95] Wang, Jacques & Zheng (1995) Comput. Methods Programs Biomed. 47:131 (tallies, ring areas).
-[HG00] Hayakawa et al. (2001) Opt. Lett. 26:1335 (perturbation Monte Carlo: path-length reweighting).
+[Hay01] Hayakawa et al. (2001) Opt. Lett. 26:1335 (perturbation Monte Carlo: path-length reweighting).
 [Kis65] Kish (1965) Survey Sampling, Wiley (effective sample size).
 """
 
@@ -111,45 +111,58 @@ def plan(cells: list[Cell], settings: Settings) -> list[Group]:
 
 def exit_tallies(
     exits: transport.Exits, delta_mu_a_per_mm: NDArray, grid: transport.Grid, photons: int
-) -> dict[str, NDArray | float]:
+) -> list[dict[str, NDArray | float]]:
     """
-    Rd, Tt (with standard errors), Rd(r) per ring area (mm^-2, rings of ``grid``, with the fraction
-    beyond the last ring) and the band reflectances of :data:`BAND_EDGES_MM` (with standard errors)
-    from ``exits`` reweighted by ``delta_mu_a_per_mm`` (one per layer, mm^-1; zeros for the run's own).
+    Rd, Tt (with standard errors and Rd's effective sample size), Rd(r) per ring area (mm^-2, rings of
+    ``grid``, with the fraction beyond the last ring) and the band reflectances of :data:`BAND_EDGES_MM`
+    (with standard errors) from ``exits`` reweighted by each row of ``delta_mu_a_per_mm`` (shape
+    (variants, layers), mm^-1; a row of zeros gives the run's own), one dict per row.
 
     Ring index floor(r / dr) and ring area 2 pi (i + 1/2) dr^2 as the engine's tally [WJZ95]. A photon
     leaves at most once, so the contributions x_i are independent across photons; the standard
-    error of a mean over ``photons`` is sqrt((mean(x^2) - mean(x)^2) / (photons - 1)).
+    error of a mean over ``photons`` is sqrt((mean(x^2) - mean(x)^2) / (photons - 1)). The effective
+    sample size is Kish's (sum x)^2 / sum x^2 [Kis65] over the photons' contributions to Rd.
     """
-    weight = exits.reweighted(delta_mu_a_per_mm)
+    delta = np.atleast_2d(np.asarray(delta_mu_a_per_mm, dtype=np.float64))
+    # [Hay01]: w' = w exp(-L . delta mu_a), every variant at once (one matrix product)
+    weight = exits.weight[:, None] * np.exp(-(exits.path_mm @ delta.T))
     top = exits.top
-
-    def mean_and_stderr(x: NDArray) -> tuple[float, float]:
-        mean = x.sum() / photons
-        var = max(float(np.dot(x, x)) / photons - mean * mean, 0.0)
-        return float(mean), float(np.sqrt(var / (photons - 1)))
-
     w_top, r_top = weight[top], exits.radius_mm[top]
+
+    def mean_and_stderr(x: NDArray) -> tuple[NDArray, NDArray]:
+        mean = x.sum(axis=0) / photons
+        var = np.maximum(np.einsum("ij,ij->j", x, x) / photons - mean * mean, 0.0)
+        return mean, np.sqrt(var / (photons - 1))
+
     rd, rd_se = mean_and_stderr(w_top)
-    mean_square = rd_se**2 * (photons - 1) + rd * rd
-    ess = photons * rd * rd / mean_square if mean_square > 0 else 0.0  # [Kis65]: (sum x)^2 / sum x^2
     tt, tt_se = mean_and_stderr(weight[~top])
+    mean_square = rd_se**2 * (photons - 1) + rd * rd
+    ess = np.divide(photons * rd * rd, mean_square, out=np.zeros_like(rd), where=mean_square > 0)
     ring = np.minimum((r_top * (1.0 / grid.dr_mm)).astype(np.int64), grid.nr)
-    sums = np.bincount(ring, weights=w_top, minlength=grid.nr + 1)
+    order = np.argsort(ring, kind="stable")
+    present, starts = np.unique(ring[order], return_index=True)
+    sums = np.zeros((grid.nr + 1, delta.shape[0]))
+    if present.size:
+        sums[present] = np.add.reduceat(w_top[order], starts, axis=0)
     area = 2.0 * np.pi * (np.arange(grid.nr) + 0.5) * grid.dr_mm**2
     band = np.searchsorted(np.asarray(BAND_EDGES_MM), r_top, side="right") - 1
     bands = [mean_and_stderr(w_top[band == b]) for b in range(len(BAND_EDGES_MM) - 1)]
-    return {
-        "reflectance_diffuse": rd,
-        "reflectance_diffuse_stderr": rd_se,
-        "effective_sample_size": ess,
-        "transmittance_total": tt,
-        "transmittance_total_stderr": tt_se,
-        "profile_spectral_per_mm2": sums[: grid.nr] / (photons * area),
-        "profile_spectral_beyond_radius_max": float(sums[grid.nr] / photons),
-        "reflectance_diffuse_band": np.array([b[0] for b in bands]),
-        "reflectance_diffuse_band_stderr": np.array([b[1] for b in bands]),
-    }
+    band_mean = np.stack([b[0] for b in bands], axis=1)
+    band_se = np.stack([b[1] for b in bands], axis=1)
+    return [
+        {
+            "reflectance_diffuse": float(rd[v]),
+            "reflectance_diffuse_stderr": float(rd_se[v]),
+            "effective_sample_size": float(ess[v]),
+            "transmittance_total": float(tt[v]),
+            "transmittance_total_stderr": float(tt_se[v]),
+            "profile_spectral_per_mm2": sums[: grid.nr, v] / (photons * area),
+            "profile_spectral_beyond_radius_max": float(sums[grid.nr, v] / photons),
+            "reflectance_diffuse_band": band_mean[v],
+            "reflectance_diffuse_band_stderr": band_se[v],
+        }
+        for v in range(delta.shape[0])
+    ]
 
 
 def _run(stack: transport.Stack, seed: int, grid: transport.Grid, settings: Settings) -> transport.TransportResult:
@@ -188,8 +201,8 @@ def compute_group(group: Group, settings: Settings) -> list[dict[str, object]]:
         for i in range(n_wl):
             run = _run(transport_stack(ref_optics, i, corrugation), seed, grid, settings)
             specular[i] = run.r_specular
-            for m in range(len(group.cells)):
-                tallies[m].append(exit_tallies(run.exits, mu_a[m, :, i] - reference[:, i], grid, settings.photons))
+            for m, t in enumerate(exit_tallies(run.exits, mu_a[:, :, i] - reference[:, i], grid, settings.photons)):
+                tallies[m].append(t)
     else:
         zero = np.zeros(settings.n_layers)
         for m, cell in enumerate(group.cells):
@@ -197,7 +210,7 @@ def compute_group(group: Group, settings: Settings) -> list[dict[str, object]]:
             for i in range(n_wl):
                 run = _run(transport_stack(optics[m], i, corrugation), seed, grid, settings)
                 specular[i] = run.r_specular  # the same for every member: the surface does not absorb
-                tallies[m].append(exit_tallies(run.exits, zero, grid, settings.photons))
+                tallies[m].append(exit_tallies(run.exits, zero, grid, settings.photons)[0])
     radius_edges = grid.dr_mm * np.arange(grid.nr + 1)
     wl = np.asarray(settings.wavelength_nm)
     out = []
