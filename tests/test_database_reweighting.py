@@ -21,7 +21,7 @@ from scipy.stats import norm
 from skinage import transport
 from skinage.colour import srgb_weights
 from skinage.database.cells import Axes, Cell
-from skinage.database.compute import BAND_EDGES_MM, Settings, _optics, compute_group, exit_tallies, plan
+from skinage.database.compute import BAND_EDGES_MM, Settings, cell_optics, compute_group, exit_tallies, plan
 from skinage.pipeline import dej_corrugation, tally_grid, transport_stack
 
 WAVELENGTHS = (450.0, 550.0, 650.0)
@@ -104,7 +104,7 @@ def test_reference_is_the_smallest_absorption_of_the_group(both):
 def test_exit_tallies_without_reweighting_equal_the_engines_own():
     # The same run's exits, not reweighted, must give the engine's own tallies (same ring rule and areas).
     settings = Settings(wavelength_nm=WAVELENGTHS, photons=PHOTONS)
-    optics = _optics(Cell("III", 50.0, 0.5, "female", "forearm"), settings)
+    optics = cell_optics(Cell("III", 50.0, 0.5, "female", "forearm"), settings)
     grid = tally_grid(optics, settings.radius_max_mm)
     stack = transport_stack(optics, 1, dej_corrugation(optics, True, 3))
     run = transport.run(stack, photons=5000, seed=11, grid=grid, record_exits=True)

@@ -29,7 +29,7 @@ import numpy as np
 
 from skinage.database import store
 from skinage.database.cells import AXES, Axes, Cell
-from skinage.database.compute import Group, Settings, compute_group, plan
+from skinage.database.compute import Group, Settings, cell_optics, compute_group, plan
 from skinage.errors import SkinageValueError
 
 __all__ = ["BuildPlan", "build", "dry_run", "estimate_seconds", "info", "verify"]
@@ -162,10 +162,9 @@ def build(
         raise SkinageValueError("--workers", workers, "a whole number in [1, 1024]")
     if not _existing(path):
         first = axes.cells()[0]
-        from skinage.database.compute import _optics
         from skinage.pipeline import N_RINGS
 
-        names = tuple(layer.name for layer in _optics(first, settings).layers)
+        names = tuple(layer.name for layer in cell_optics(first, settings).layers)
         store.create(path, axes, settings, names, N_RINGS)
     with _locked(path):
         group = store.open_for_build(path, axes, settings)
@@ -293,12 +292,11 @@ def estimate_seconds(axes: Axes, settings: Settings, the_plan: BuildPlan) -> dic
     run's profile the per-cell cost; both scaled to the plan.
     """
     from skinage import transport
-    from skinage.database.compute import _optics
     from skinage.pipeline import colour_and_fits, dej_corrugation, tally_grid, transport_stack
 
     if not the_plan.work:
         return {"total_s": 0.0, "transport_s": 0.0, "fits_s": 0.0}
-    optics = _optics(the_plan.work[0].cells[0], settings)
+    optics = cell_optics(the_plan.work[0].cells[0], settings)
     grid = tally_grid(optics, settings.radius_max_mm)
     photons = max(2, min(20_000, settings.photons // 10))
     stack = transport_stack(optics, optics.wavelength_nm.size // 2, dej_corrugation(optics, settings.corrugated, 1))

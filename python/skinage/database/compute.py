@@ -53,7 +53,7 @@ from skinage.database.cells import Cell, derived_seed
 from skinage.optics import OpticalStack, optical_stack
 from skinage.pipeline import colour_and_fits, dej_corrugation, tally_grid, transport_stack
 
-__all__ = ["BAND_EDGES_MM", "Group", "Settings", "compute_group", "exit_tallies", "plan"]
+__all__ = ["BAND_EDGES_MM", "Group", "Settings", "cell_optics", "compute_group", "exit_tallies", "plan", "scattering_key"]
 
 BAND_EDGES_MM = (0.0, 0.1, 0.5, 2.0, float("inf"))  # the last band runs past radius_max (overflow included)
 
@@ -80,7 +80,8 @@ class Group:
     cells: tuple[Cell, ...]
 
 
-def _optics(cell: Cell, settings: Settings) -> OpticalStack:
+def cell_optics(cell: Cell, settings: Settings) -> OpticalStack:
+    """The optical stack of ``cell``'s subject at the build's wavelengths."""
     return optical_stack(biophysics(cell.subject, None, settings.n_layers), np.asarray(settings.wavelength_nm))
 
 
@@ -105,7 +106,7 @@ def plan(cells: list[Cell], settings: Settings) -> list[Group]:
     """The cells grouped by scattering key, groups and members in the order of ``cells``."""
     groups: dict[str, list[Cell]] = {}
     for cell in cells:
-        groups.setdefault(scattering_key(_optics(cell, settings), settings), []).append(cell)
+        groups.setdefault(scattering_key(cell_optics(cell, settings), settings), []).append(cell)
     return [Group(key, tuple(members)) for key, members in groups.items()]
 
 
