@@ -259,3 +259,50 @@ def test_maps_are_seeded_bounded_and_blend_convexly(young, plane):
     lo, hi = np.minimum(*each), np.maximum(*each)
     assert np.all(b_mixed >= lo - 1e-12) and np.all(b_mixed <= hi + 1e-12)
     assert b_mixed.std(axis=0).min() > 0
+
+
+# --- The sky view: the cosine-weighted fraction of the hemisphere that sees the sky ---------------------
+
+def _quad(corners):
+    """Two triangles of the quad with corners a, b, c, d (counter-clockwise)."""
+    return np.array(corners, dtype=float), np.array([[0, 1, 2], [0, 2, 3]])
+
+
+def test_sky_view_of_an_open_plane_facing_up_is_exactly_one():
+    v, f = _quad([[-50, -50, 0], [50, -50, 0], [50, 50, 0], [-50, 50, 0]])
+    mesh = S.Mesh(v, f)
+    pos = np.column_stack([np.linspace(-10, 10, 200), np.zeros(200), np.zeros(200)])
+    nrm = np.tile([0.0, 0.0, 1.0], (200, 1))
+    np.testing.assert_array_equal(mesh.sky_view(pos, nrm, np.array([0.0, 0.0, 1.0])), 1.0)
+
+
+@pytest.mark.parametrize("tilt_deg", [30.0, 90.0, 150.0])
+def test_sky_view_of_an_open_tilted_normal_is_the_view_factor(tilt_deg):
+    # Nothing in the scene near the points: E[V] = (1 + n.up) / 2 (view factor of the sky hemisphere).
+    v, f = _quad([[1e3, 1e3, -1e3], [1e3 + 1, 1e3, -1e3], [1e3 + 1, 1e3 + 1, -1e3], [1e3, 1e3 + 1, -1e3]])
+    mesh = S.Mesh(v, f)
+    t = np.radians(tilt_deg)
+    n = np.array([np.sin(t), 0.0, np.cos(t)])
+    pos = np.zeros((2000, 3))
+    view = mesh.sky_view(pos, np.tile(n, (2000, 1)), np.array([0.0, 0.0, 1.0]))
+    # 32 stratified rays per point, rotations interleaved over 2000 points: quadrature error well below 1 %.
+    assert abs(view.mean() - (1.0 + np.cos(t)) / 2.0) < 0.01
+
+
+def test_sky_view_at_the_foot_of_a_wall_is_one_half():
+    # A floor point 0.01 mm from a wall 200 mm high and wide: the wall hides the half of the hemisphere on
+    # its side, whose cosine-weighted measure is 1/2 (to O(0.01/200) for the wall's finite size).
+    v, f = _quad([[0, -100, 0], [0, 100, 0], [0, 100, 200], [0, -100, 200]])
+    mesh = S.Mesh(v, f)
+    pos = np.column_stack([np.full(1000, 0.01), np.linspace(-1, 1, 1000), np.zeros(1000)])
+    view = mesh.sky_view(pos, np.tile([0.0, 0.0, 1.0], (1000, 1)), np.array([0.0, 0.0, 1.0]))
+    assert abs(view.mean() - 0.5) < 0.01
+
+
+def test_sky_view_under_a_roof_is_zero():
+    v, f = _quad([[-100, -100, 1], [100, -100, 1], [100, 100, 1], [-100, 100, 1]])
+    mesh = S.Mesh(v, f)
+    pos = np.column_stack([np.linspace(-1, 1, 100), np.zeros(100), np.zeros(100)])
+    view = mesh.sky_view(pos, np.tile([0.0, 0.0, 1.0], (100, 1)), np.array([0.0, 0.0, 1.0]))
+    # Directions within atan(1/99) of the horizon can pass the roof's edge: at most that share of rays.
+    assert view.max() <= 1.0 / 32

@@ -40,15 +40,19 @@ fn visibility(vis: &PyReadonlyArray2<bool>) -> PyResult<Vec<bool>> {
     Ok(vis.as_slice().map_err(|_| PyValueError::new_err("expected a C-contiguous bool array"))?.to_vec())
 }
 
-/// Transmitted irradiance at points (flat n*3); `vis` is (lights, n).
+/// Transmitted irradiance at points (flat n*3); `vis` is (lights, n), `sky_view` (n,).
 #[pyfunction]
-#[pyo3(signature = (pos, nrm, lights, vis, sky_rgb, up, eta, threads))]
+#[pyo3(signature = (pos, nrm, lights, vis, sky_rgb, up, eta, sky_view, threads))]
 #[allow(clippy::too_many_arguments)]
 fn render_transmitted<'py>(py: Python<'py>, pos: PyReadonlyArray2<f64>, nrm: PyReadonlyArray2<f64>,
                            lights: Vec<LightTuple>, vis: PyReadonlyArray2<bool>, sky_rgb: Vec3, up: Vec3, eta: f64,
-                           threads: Option<usize>) -> PyResult<Bound<'py, PyArray1<f64>>> {
+                           sky_view: PyReadonlyArray1<f64>, threads: Option<usize>) -> PyResult<Bound<'py, PyArray1<f64>>> {
     let (p, n, v, l) = (vec3s(&pos)?, vec3s(&nrm)?, visibility(&vis)?, lighting(lights, sky_rgb, up, eta)?);
-    let out = py.detach(|| with_threads(threads, || light::transmitted_many(&l, &p, &n, &v)));
+    let sky: Vec<f64> = sky_view.as_slice().map_err(|_| PyValueError::new_err("expected a C-contiguous sky_view"))?.to_vec();
+    if sky.len() != p.len() {
+        return Err(PyValueError::new_err("sky_view must hold one value per point"));
+    }
+    let out = py.detach(|| with_threads(threads, || light::transmitted_many(&l, &p, &n, &v, &sky)));
     Ok(flat(py, out))
 }
 

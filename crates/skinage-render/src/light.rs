@@ -32,8 +32,10 @@ impl Light {
 }
 
 /// The lighting of a scene: lights, and a uniform sky of radiance `sky_rgb` over the hemisphere
-/// around `up` (not shadowed: a tilted plane receives E = pi L (1 + n.up) / 2, the view factor of a
-/// uniform hemisphere, Siegel & Howell, Thermal Radiation Heat Transfer, view factor of a tilted plane).
+/// around `up`. A point receives E = pi L V from the sky, V its sky view: the cosine-weighted fraction
+/// of the hemisphere around its normal that sees the sky, which the caller measures with shadow rays
+/// (an unoccluded tilted plane has V = (1 + n.up) / 2, the view factor of a uniform hemisphere,
+/// Siegel & Howell, Thermal Radiation Heat Transfer, view factor of a tilted plane).
 #[derive(Clone, Debug)]
 pub struct Lighting {
     pub lights: Vec<Light>,
@@ -55,8 +57,8 @@ impl Lighting {
     /// sky with the diffuse-incidence transmittance (1 - F_dr) / (1 - F(0)). The division by 1 - F(0)
     /// is there because the transport's Rd is per incident photon at normal incidence with the
     /// specular part already removed ([WJZ95] section 3.1), so E(p) times the profile gives the exitance.
-    /// `vis[l]` is 1 where light `l` is unoccluded.
-    pub fn transmitted(&self, p: Vec3, n: Vec3, vis: impl Fn(usize) -> bool) -> Vec3 {
+    /// `vis[l]` is 1 where light `l` is unoccluded; `sky_view` is the point's V (above).
+    pub fn transmitted(&self, p: Vec3, n: Vec3, vis: impl Fn(usize) -> bool, sky_view: f64) -> Vec3 {
         let t0 = 1.0 - fresnel(1.0, self.eta);
         let mut e = [0.0; 3];
         for (l, light) in self.lights.iter().enumerate() {
@@ -70,7 +72,7 @@ impl Lighting {
                 e[k] += w * rgb[k];
             }
         }
-        let sky = PI * 0.5 * (1.0 + dot(n, self.up)) * (1.0 - self.fdr) / t0;
+        let sky = PI * sky_view * (1.0 - self.fdr) / t0;
         for (ek, lk) in e.iter_mut().zip(self.sky_rgb) {
             *ek += sky * lk;
         }
@@ -110,12 +112,14 @@ pub fn exit_factor(n: Vec3, wo: Vec3, eta: f64, fdr: f64) -> f64 {
     (1.0 - fresnel(c, eta)) / (PI * (1.0 - fdr))
 }
 
-/// Transmitted irradiance at many points (`vis` is lights x points, row-major), in parallel.
-pub fn transmitted_many(lighting: &Lighting, p: &[Vec3], n: &[Vec3], vis: &[bool]) -> Vec<Vec3> {
+/// Transmitted irradiance at many points (`vis` is lights x points, row-major; `sky_view` one per
+/// point), in parallel.
+pub fn transmitted_many(lighting: &Lighting, p: &[Vec3], n: &[Vec3], vis: &[bool], sky_view: &[f64]) -> Vec<Vec3> {
     let np = p.len();
     assert_eq!(n.len(), np);
+    assert_eq!(sky_view.len(), np);
     assert_eq!(vis.len(), lighting.lights.len() * np);
-    (0..np).into_par_iter().map(|i| lighting.transmitted(p[i], n[i], |l| vis[l * np + i])).collect()
+    (0..np).into_par_iter().map(|i| lighting.transmitted(p[i], n[i], |l| vis[l * np + i], sky_view[i])).collect()
 }
 
 /// Specular radiance at many points toward the eye at `eye_mm` (pinhole), in parallel.
@@ -159,9 +163,9 @@ mod tests {
     fn normal_light_transmits_its_irradiance() {
         let lights = vec![Light::Directional { toward: [0.0, 0.0, 1.0], rgb: [2.0, 1.0, 0.5] }];
         let lighting = Lighting::new(lights, [0.0; 3], [0.0, 0.0, 1.0], 1.53);
-        let e = lighting.transmitted([0.0; 3], [0.0, 0.0, 1.0], |_| true);
+        let e = lighting.transmitted([0.0; 3], [0.0, 0.0, 1.0], |_| true, 1.0);
         assert!((e[0] - 2.0).abs() < 1e-12 && (e[2] - 0.5).abs() < 1e-12);
-        let shadowed = lighting.transmitted([0.0; 3], [0.0, 0.0, 1.0], |_| false);
+        let shadowed = lighting.transmitted([0.0; 3], [0.0, 0.0, 1.0], |_| false, 1.0);
         assert_eq!(shadowed, [0.0; 3]);
     }
 
@@ -169,7 +173,7 @@ mod tests {
     fn point_light_falls_off_with_the_square_of_distance() {
         let lighting = Lighting::new(vec![Light::Point { position_mm: [0.0, 0.0, 10.0], rgb: [100.0; 3] }], [0.0; 3],
                                      [0.0, 0.0, 1.0], 1.0);
-        let e = lighting.transmitted([0.0; 3], [0.0, 0.0, 1.0], |_| true);
+        let e = lighting.transmitted([0.0; 3], [0.0, 0.0, 1.0], |_| true, 1.0);
         assert!((e[1] - 1.0).abs() < 1e-12);
     }
 }

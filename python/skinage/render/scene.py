@@ -46,6 +46,7 @@ __all__ = ["Camera", "Light", "Lighting", "Material", "Mesh", "Render", "DEFAULT
 DEFAULT_EPSILON = 0.02  # JB02's threshold on A_node / |x - P_node|^2 (sr-like); docs/render.md, "Error"
 SHAPES = ("sphere", "ear", "finger", "patch", "plane")
 MAX_FACES = 20_000_000
+SKY_RAYS = 32  # shadow rays per point for the sky view (Mesh.sky_view)
 
 
 @dataclass(frozen=True)
@@ -63,7 +64,8 @@ class Light:
 
 @dataclass(frozen=True)
 class Lighting:
-    """Lights with shadows, and a uniform unshadowed sky of radiance ``sky_rgb`` over the hemisphere of ``up``."""
+    """Lights with shadows, and a uniform sky of radiance ``sky_rgb`` over the hemisphere of ``up``, shadowed
+    through each point's sky view (:meth:`Mesh.sky_view`)."""
 
     lights: tuple[Light, ...]
     sky_rgb: tuple[float, float, float] = (0.0, 0.0, 0.0)
@@ -194,6 +196,43 @@ class Mesh:
         return vis
 
 
+    def sky_view(self, pos: NDArray, nrm: NDArray, up: NDArray, rays: int = SKY_RAYS) -> NDArray:
+        """
+        (n,) sky view V of each point: the cosine-weighted fraction of the hemisphere around its normal
+        that sees the sky (directions d with d.up > 0 whose shadow ray is free). Estimated with ``rays``
+        cosine-weighted directions per point from a fixed Hammersley set (Malley's method: the unit
+        disk lifted to the hemisphere, Pharr, Jakob & Humphreys, PBRT 3rd ed., section 13.6.3), turned
+        about the normal by the golden-ratio sequence of the point's index so neighbours interleave; no
+        random numbers, so the same points give the same bits. Unoccluded, E[V] = (1 + n.up) / 2.
+        """
+        k = np.arange(rays)
+        u1 = (k + 0.5) / rays
+        u2 = _radical_inverse2(k)
+        turn = (np.arange(len(pos)) * 0.6180339887498949) % 1.0  # golden-ratio sequence
+        phi = 2.0 * np.pi * ((u2[None, :] + turn[:, None]) % 1.0)
+        r = np.sqrt(u1)[None, :]
+        local = np.stack([r * np.cos(phi), r * np.sin(phi), np.broadcast_to(np.sqrt(1.0 - u1), phi.shape)], axis=-1)
+        # Orthonormal basis around n (Duff et al. 2017, JCGT 6(1), "Building an Orthonormal Basis, Revisited").
+        sign = np.where(nrm[:, 2] >= 0.0, 1.0, -1.0)
+        a = -1.0 / (sign + nrm[:, 2])
+        b = nrm[:, 0] * nrm[:, 1] * a
+        t1 = np.stack([1.0 + sign * nrm[:, 0] ** 2 * a, sign * b, -sign * nrm[:, 0]], axis=1)
+        t2 = np.stack([b, sign + nrm[:, 1] ** 2 * a, -nrm[:, 1]], axis=1)
+        view = np.zeros(len(pos))
+        per = max(1, BLOCK_RAYS // rays)
+        for start in range(0, len(pos), per):
+            sl = slice(start, start + per)
+            d = (local[sl, :, 0:1] * t1[sl, None, :] + local[sl, :, 1:2] * t2[sl, None, :]
+                 + local[sl, :, 2:3] * nrm[sl, None, :])  # fmt: skip
+            sky = d @ np.asarray(up, dtype=float) > 0.0
+            o = np.repeat(pos[sl] + self.offset_mm * nrm[sl], rays, axis=0)[sky.ravel()]
+            free = ~self.occluded(o, np.ascontiguousarray(d.reshape(-1, 3)[sky.ravel()]), np.full(len(o), 1e30))
+            counts = np.zeros(sky.size)
+            counts[np.flatnonzero(sky.ravel())] = free
+            view[sl] = counts.reshape(sky.shape).mean(axis=1)
+        return view
+
+
 def load_mesh(path: str | Path, scale_mm: float) -> Mesh:
     """
     A user mesh (OBJ, PLY, GLB/glTF, STL, ... through trimesh), its units times ``scale_mm``.
@@ -309,8 +348,10 @@ def transmitted_irradiance(mesh: Mesh, pos: NDArray, nrm: NDArray, lighting: Lig
                            threads: int | None) -> NDArray:
     """(n, 3) irradiance transmitted into the skin at the points, normal incidence counting 1 (docs/render.md)."""
     vis = mesh.visibility(pos, nrm, lighting)
+    sky = mesh.sky_view(pos, nrm, np.asarray(lighting.up, dtype=float)) if any(lighting.sky_rgb) else np.zeros(len(pos))
     flat = _core.render_transmitted(np.ascontiguousarray(pos), np.ascontiguousarray(nrm), _lights(lighting), vis,
-                                    tuple(map(float, lighting.sky_rgb)), tuple(map(float, lighting.up)), eta, threads)
+                                    tuple(map(float, lighting.sky_rgb)), tuple(map(float, lighting.up)), eta, sky,
+                                    threads)  # fmt: skip
     return flat.reshape(-1, 3)
 
 
