@@ -1,4 +1,4 @@
-"""``skinage database build|verify|info``: the profile database over skin types, ages and exposure (docs/database.md)."""
+"""``skinage database build|verify|info|query|export``: the profile database over skin types, ages and exposure (docs/database.md)."""
 
 from __future__ import annotations
 
@@ -11,8 +11,10 @@ import typer
 
 from skinage.cli.app import app
 from skinage.cli.options import (
+    ForceOption,
     JsonOption,
     LayersOption,
+    OutDirOption,
     PlanarOption,
     QuietOption,
     RadiusMaxOption,
@@ -137,3 +139,73 @@ def info_command(db: DbArgument, json_out: JsonOption = False) -> None:
         return
     for key, value in data.items():
         typer.echo(f"{key}: {value}")
+
+
+QUERY = "Query"
+
+
+@database_app.command("query")
+def query_command(
+    db: DbArgument,
+    skin_type: Annotated[str, typer.Option("--skin-type", help="One of the database's skin types.", rich_help_panel=QUERY)],
+    age: Annotated[str, typer.Option("--age", metavar="YEARS", help="Within the database's age nodes (interpolated between them).", rich_help_panel=QUERY)],
+    xi: Annotated[str, typer.Option("--xi", metavar="0-1", help="Within the database's xi nodes (interpolated between them).", rich_help_panel=QUERY)],
+    sex: Annotated[str | None, typer.Option("--sex", help="One of the database's sexes (default: its only one).", rich_help_panel=QUERY)] = None,
+    site: Annotated[str | None, typer.Option("--site", help="One of the database's sites (default: its only one).", rich_help_panel=QUERY)] = None,
+    json_out: JsonOption = False,
+) -> None:
+    """One subject's profile from DB: a cell, or bilinear in age and xi between cells (colour and fits recomputed)."""
+    from skinage.database.query import query
+
+    typed = {"--age": age, "--xi": xi}
+    try:
+        result = query(Path(db), skin_type, as_number(age), as_number(xi), sex, site)
+    except SkinageValueError as err:  # the number as typed, as the other commands report it
+        if err.parameter in typed:
+            raise SkinageValueError(err.parameter, typed[err.parameter], err.accepted) from None
+        raise
+    if json_out:
+        json.dump(result, sys.stdout, indent=2)
+        sys.stdout.write("\n")
+        return
+    for line in _summary(result):
+        typer.echo(line)
+
+
+def _summary(result: dict) -> list[str]:
+    """A few lines: which cells, the colour, the albedo, Burley's d and Rd at up to five wavelengths."""
+    nodes = result["interpolated"]["nodes"]
+    s = result["subject"]
+    subject = f"type {s['skin_type']}, age {s['age_years']:g}, xi {s['xi']:g}, {s['sex']}, {s['site']}"
+    if result["interpolated"]["between_nodes"]:
+        how = "interpolated from " + ", ".join(f"{n['cell']} ({n['weight']:.3g})" for n in nodes)
+    else:
+        how = f"the cell {nodes[0]['cell']}"
+    wl, rd = result["wavelength_nm"], result["reflectance_diffuse"]
+    picks = sorted({round(k * (len(wl) - 1) / 4) for k in range(5)})
+    return [
+        f"subject: {subject}",
+        f"from: {how}",
+        f"sRGB: {result['srgb_hex']}",
+        "albedo (linear sRGB): " + ", ".join(f"{c} {a:.4f}" for c, a in zip(result["channels"], result["albedo_rgb"])),
+        "Burley d (mm): " + ", ".join(f"{c} {d:.4f}" for c, d in zip(result["channels"], result["burley"]["d_mm"])),
+        "Rd: " + ", ".join(f"{wl[i]:g} nm {rd[i]:.4f}" for i in picks),
+    ]
+
+
+@database_app.command("export")
+def export_command(
+    db: DbArgument,
+    format: Annotated[str, typer.Option("--format", metavar="csv|json|gaussians|blender|unreal|unity",
+                                        help="csv: one table; json: the query of each cell; gaussians: d'Eon's "
+                                             "normalised six Gaussians; blender, unreal, unity: each engine's preset.")],
+    out: OutDirOption,
+    force: ForceOption = False,
+) -> None:
+    """Every complete cell of DB as files (one per cell, named by the cell; csv: one table), written as a whole."""
+    from skinage.database.query import export
+
+    summary = export(Path(db), format, out, replace=force)
+    if summary.skipped:
+        typer.echo(f"note: {summary.skipped} incomplete cells skipped (not yet computed)", err=True)
+    typer.echo(f"{summary.cells} cells -> {out} ({len(summary.files)} files)")
