@@ -144,6 +144,19 @@ def info_command(db: DbArgument, json_out: JsonOption = False) -> None:
 QUERY = "Query"
 
 
+def query_as_typed(db: str, skin_type: str, age: str, xi: str, sex: str | None, site: str | None) -> dict:
+    """:func:`skinage.database.query.query` of the flags as typed; an error names a number as it was typed."""
+    from skinage.database.query import query
+
+    typed = {"--age": age, "--xi": xi}
+    try:
+        return query(Path(db), skin_type, as_number(age), as_number(xi), sex, site)
+    except SkinageValueError as err:
+        if err.parameter in typed:
+            raise SkinageValueError(err.parameter, typed[err.parameter], err.accepted) from None
+        raise
+
+
 @database_app.command("query")
 def query_command(
     db: DbArgument,
@@ -155,15 +168,7 @@ def query_command(
     json_out: JsonOption = False,
 ) -> None:
     """One subject's profile from DB: a cell, or bilinear in age and xi between cells (colour and fits recomputed)."""
-    from skinage.database.query import query
-
-    typed = {"--age": age, "--xi": xi}
-    try:
-        result = query(Path(db), skin_type, as_number(age), as_number(xi), sex, site)
-    except SkinageValueError as err:  # the number as typed, as the other commands report it
-        if err.parameter in typed:
-            raise SkinageValueError(err.parameter, typed[err.parameter], err.accepted) from None
-        raise
+    result = query_as_typed(db, skin_type, age, xi, sex, site)
     if json_out:
         json.dump(result, sys.stdout, indent=2)
         sys.stdout.write("\n")

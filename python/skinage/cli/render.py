@@ -90,6 +90,14 @@ VariationSizeOption = Annotated[str, typer.Option("--variation-size", metavar="M
                                                   help="Feature size of the --variation maps, mm (> 0).")]
 PhotonsRenderOption = Annotated[str, typer.Option("--photons", metavar="N", rich_help_panel=RUN,
                                                   help="Photon packets per wavelength for the subject's profile.")]
+FromOption = Annotated[str | None, typer.Option(
+    "--from", metavar="DB.zarr", rich_help_panel=SUBJECT,
+    help="Read the profile from this database ('skinage database build') instead of running it: a cell, or "
+         "bilinear in age and xi between cells (docs/database.md, Query). The run and model flags do not apply.")]
+# Flags that shape a profile run; with --from the database's cells were computed with the store's own settings.
+NOT_WITH_FROM = {"photons": "--photons", "layers": "--layers", "set_values": "--set",
+                 "melanin_fraction": "--melanin-fraction", "blood_fraction_pd": "--blood-fraction-pd",
+                 "blood_fraction_rd": "--blood-fraction-rd", "variation_size": "--variation-size"}
 
 
 @dataclass(frozen=True)
@@ -220,6 +228,40 @@ def _material(subject_args, photons: str, settings: ImageSettings, variation: Va
     return Material.from_profile(profiles[0], sebum=sebum, blend=blend)
 
 
+def _given(ctx: typer.Context, name: str) -> bool:
+    """Whether the flag of parameter ``name`` was typed (not its default)."""
+    from typer._click.core import ParameterSource
+
+    return name in ctx.params and ctx.get_parameter_source(name) not in (None, ParameterSource.DEFAULT)
+
+
+def _check_from(ctx: typer.Context) -> None:
+    """With --from, refuse by name the flags that only a profile run uses, and --variation."""
+    if _given(ctx, "variation") and as_number(ctx.params["variation"]) != 0:
+        raise SkinageValueError("--variation", ctx.params["variation"],
+                                "0 with --from (heterogeneous skin needs profile runs at the bracketing melanin and "
+                                "blood fractions, which a database does not hold)")
+    for name, flag in NOT_WITH_FROM.items():
+        if _given(ctx, name):
+            value = ctx.params[name]
+            raise SkinageValueError(flag, " ".join(value) if isinstance(value, (list, tuple)) else value,
+                                    "not with --from (the database's cells were computed with its own settings)")
+
+
+def _db_material(ctx: typer.Context, db: str, skin_type: str, age: str, xi: str, sebum: bool, step):
+    """The material of a database query (sex and site: as typed, else the database's only value)."""
+    from skinage.cli.database import query_as_typed
+    from skinage.database.query import fits_of
+    from skinage.render.scene import Material
+
+    sex = ctx.params["sex"] if _given(ctx, "sex") else None
+    site = ctx.params["site"] if _given(ctx, "site") else None
+    result = query_as_typed(db, skin_type, age, xi, sex, site)
+    rgb, burley = fits_of(result)
+    step(f"database {skin_type} {result['subject']['age_years']:g}")
+    return Material.from_fits(rgb, burley, result["surface"], result["layers"]["eta"][0], sebum=sebum)
+
+
 def _camera(camera_args, settings: ImageSettings):
     """The camera and the number of progress steps its render takes."""
     from skinage.render.scene import Camera, render_steps
@@ -288,18 +330,26 @@ def patch(
     seed: SeedOption = "1",
     threads: ThreadsOption = None,
     exr: ExrOption = None,
+    from_db: FromOption = None,
     quiet: QuietOption = False,
+    ctx: typer.Context = None,
 ) -> None:
     """A gently curved skin patch 4 cm wide under a key light and a sky ([IG15] Fig. 12 style)."""
-    subject = subject_from_options(age, sex, skin_type, site, xi, melanin_fraction, blood_fraction_pd,
-                                   blood_fraction_rd, layers, set_values)
+    if from_db is not None:
+        _check_from(ctx)
+    else:
+        subject = subject_from_options(age, sex, skin_type, site, xi, melanin_fraction, blood_fraction_pd,
+                                       blood_fraction_rd, layers, set_values)
     settings = _image_settings(width, height, samples, spp, exposure, seed, threads)
     maps = _variation(variation, variation_size)
     _check_outputs(out, exr)
     mesh, lighting, camera_args = _patch_scene(light, backlight)
     camera, steps = _camera(camera_args, settings)
     with _progress(quiet, maps.profiles + steps) as step:
-        material = _material(subject, photons, settings, maps, not no_sebum, step)
+        if from_db is not None:
+            material = _db_material(ctx, from_db, skin_type, age, xi, not no_sebum, step)
+        else:
+            material = _material(subject, photons, settings, maps, not no_sebum, step)
         image = _render(mesh, material, lighting, camera, settings, step)
     _write(out, exr, image, settings)
     if not quiet:
@@ -350,11 +400,16 @@ def grid(
     exr: Annotated[str | None, typer.Option("--exr", metavar="FILE.exr", rich_help_panel=IMAGE,
                                             help="Also write the cells' linear radiance as OpenEXR, in the PNG's "
                                                  "layout without labels.")] = None,
+    from_db: FromOption = None,
     quiet: QuietOption = False,
+    ctx: typer.Context = None,
 ) -> None:
     """The [IG15] Fig. 12 layout: a patch per skin type (columns) and age (rows), labelled (Table 3: female
-    forearm, xi = 1). Each cell runs its own profile at --photons per wavelength."""
+    forearm, xi = 1). Each cell runs its own profile at --photons per wavelength, or with --from reads it
+    from a database."""
     types = _parse_skin_types(skin_types)
+    if from_db is not None:
+        _check_from(ctx)
     people = [[subject_from_options(f"{a:g}", sex, t, site, xi, layers=layers) for t in types]
               for a in _parse_ages(ages)]
     settings = _image_settings(width, height, samples, spp, exposure, seed, threads)
@@ -369,9 +424,13 @@ def grid(
     rows = []
     homogeneous = Variation(0.0, 1.0)
     with _progress(quiet, (1 + steps) * cells) as step:
-        for row in people:
-            rows.append([_render(mesh, _material(s, photons, settings, homogeneous, not no_sebum, step), lighting,
-                                 camera, settings, step) for s in row])
+        if from_db is not None:  # every cell read before any is rendered: a bad age fails at once
+            materials = [[_db_material(ctx, from_db, s[0].skin_type, f"{s[0].age_years:g}", xi, not no_sebum, step)
+                          for s in row] for row in people]
+        for r, row in enumerate(people):
+            rows.append([_render(mesh, materials[r][c] if from_db is not None else
+                                 _material(s, photons, settings, homogeneous, not no_sebum, step), lighting,
+                                 camera, settings, step) for c, s in enumerate(row)])
     labelled = grid_image([[to_srgb8(c, settings.exposure) for c in row] for row in rows],
                           [f"{p[0][0].age_years:g} y" for p in people], [f"type {t}" for t in types])
     _write(out, exr, grid_radiance(rows), settings, rgb8=labelled)

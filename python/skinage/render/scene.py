@@ -35,11 +35,12 @@ from numpy.typing import NDArray
 
 from skinage import _core
 from skinage.errors import SkinageValueError
+from skinage.profiles import BurleyFit, RgbProfile
 from skinage.render.kernel import DiffusionKernel, diffusion_kernel
 from skinage.render.maps import Blend
 from skinage.results import ProfileResult
 
-__all__ = ["Camera", "Light", "Lighting", "Material", "Mesh", "Render", "DEFAULT_EPSILON", "load_mesh", "render",
+__all__ = ["Camera", "Fits", "Light", "Lighting", "Material", "Mesh", "Render", "DEFAULT_EPSILON", "load_mesh", "render",
            "render_steps", "row_blocks",
            "shape", "SHAPES", "Samples", "irradiance_samples", "surface_samples"]
 
@@ -114,7 +115,7 @@ class Material:
     (:mod:`skinage.render.maps`), which then replaces ``profile`` in the subsurface term.
     """
 
-    profile: ProfileResult
+    profile: ProfileResult | Fits
     alpha_rad: float
     eta: float
     blend: Blend | None = None
@@ -122,9 +123,30 @@ class Material:
     @classmethod
     def from_profile(cls, profile: ProfileResult, sebum: bool = True, blend: Blend | None = None) -> Material:
         """alpha'_sr (with the sebum film, [IG15] section 4.2) by default, alpha_sr with ``sebum=False``."""
-        s = profile.surface
         eta = float(profile.biophysics["layers"][0]["eta"])
-        return cls(profile, float(s["beckmann_alpha_sebum"] if sebum else s["beckmann_alpha"]), eta, blend)
+        return cls(profile, _alpha(profile.surface, sebum), eta, blend)
+
+    @classmethod
+    def from_fits(cls, rgb: RgbProfile, burley: BurleyFit, surface: dict, eta: float, sebum: bool = True) -> Material:
+        """
+        The material from the pieces the renderer uses: the RGB profile, its Burley fit, the surface
+        (``Surface.to_dict()``) and eta of the outermost layer, as a database query gives them
+        (:func:`skinage.database.query.fits_of`); the roughness as :meth:`from_profile` chooses it.
+        """
+        return cls(Fits(rgb, burley), _alpha(surface, sebum), float(eta))
+
+
+@dataclass(frozen=True)
+class Fits:
+    """What the subsurface term reads of a profile: its RGB profile and Burley fit (for the kernel's tail)."""
+
+    rgb: RgbProfile
+    burley: BurleyFit
+
+
+def _alpha(surface: dict, sebum: bool) -> float:
+    """alpha' (sebum-smoothed) or alpha (bare) of a surface dict."""
+    return float(surface["beckmann_alpha_sebum"] if sebum else surface["beckmann_alpha"])
 
 
 class Mesh:
