@@ -109,6 +109,28 @@ def test_bad_input_is_one_line_and_no_image(tmp_path, capsys, args, flag):
     assert not out.exists() and not list(tmp_path.glob(".*partial*"))
 
 
+@pytest.mark.parametrize("args, flag", [
+    (["patch", "--photons", "500"], "--photons='500'"),
+    (["grid", "--photons", "500"], "--photons='500'"),
+    (["patch", "--variation", "0.3"], "--variation='0.3'"),
+    (["mesh", "--shape", "ear", "--variation", "0.3"], "--variation='0.3'"),
+    (["patch", "--layers", "3"], "--layers='3'"),
+    (["patch", "--set", "thickness_hd_mm=3"], "--set='thickness_hd_mm=3'"),
+    (["patch", "--melanin-fraction", "0.1"], "--melanin-fraction='0.1'"),
+    (["patch", "--variation-size", "2"], "--variation-size='2'"),
+    (["patch", "--age", "40"], "DB="),  # no database there
+    (["grid", "--ages", "30,80"], "DB="),
+])
+def test_from_refuses_the_run_flags_by_name(tmp_path, capsys, args, flag):
+    """With --from the profile is read, not run: the flags of a run are refused before anything is read."""
+    out = tmp_path / "out.png"
+    argv = ["render", *args, "--from", str(tmp_path / "missing.zarr"), "--out", str(out)]
+    assert main(argv) == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and err[0].startswith(f"error: {flag}"), err
+    assert not out.exists()
+
+
 def test_out_must_be_a_png(tmp_path, capsys):
     assert main(["render", "patch", "--out", str(tmp_path / "x.jpg")]) == 2
     assert capsys.readouterr().err.startswith("error: --out")

@@ -259,3 +259,16 @@ def test_maps_are_seeded_bounded_and_blend_convexly(young, plane):
     lo, hi = np.minimum(*each), np.maximum(*each)
     assert np.all(b_mixed >= lo - 1e-12) and np.all(b_mixed <= hi + 1e-12)
     assert b_mixed.std(axis=0).min() > 0
+
+
+def test_material_from_fits_renders_as_from_profile(young):
+    """The pieces a database query gives (RGB profile, Burley fit, surface, eta) make the same material."""
+    patch = S.shape("patch")
+    lighting = S.Lighting((S.Light("directional", (-0.25, 0.62, 0.74), (1.0, 1.0, 1.0)),), (0.05, 0.05, 0.05))
+    camera = S.Camera((0.0, -96.0, 115.0), (0.0, 0.0, -2.0), (0.0, 0.0, 1.0), 16.0, 20, 16)
+    whole = S.Material.from_profile(young, sebum=False)
+    pieces = S.Material.from_fits(young.rgb, young.burley, young.surface, ETA, sebum=False)
+    assert (pieces.alpha_rad, pieces.eta) == (young.surface["beckmann_alpha"], young.biophysics["layers"][0]["eta"])
+    a = S.render(patch, whole, lighting, camera, n_samples=3000, seed=2, threads=2).image
+    b = S.render(patch, pieces, lighting, camera, n_samples=3000, seed=2, threads=2).image
+    assert a.tobytes() == b.tobytes()

@@ -1,6 +1,7 @@
 """``skinage render patch|grid|mesh``: pictures of a subject's skin (docs/render.md).
 
-Each command runs the subject's profile (transport at every wavelength), then renders with Jensen &
+Each command runs the subject's profile (transport at every wavelength), or with ``--from`` reads it
+from a profile database (:func:`skinage.database.query.query`), then renders with Jensen &
 Buhler's hierarchical subsurface scattering and a Torrance-Sparrow surface ([IG15] section 6), and
 writes an sRGB PNG (and, with ``--exr``, the linear radiance) as a whole. Every input is checked
 before any photon is traced; the heavy modules (trimesh, embreex, OpenEXR, the engine) load only here.
@@ -472,7 +473,9 @@ def mesh(
     seed: SeedOption = "1",
     threads: ThreadsOption = None,
     exr: ExrOption = None,
+    from_db: FromOption = None,
     quiet: QuietOption = False,
+    ctx: typer.Context = None,
 ) -> None:
     """A user mesh (FILE with --scale-mm) or a bundled shape (--shape), seen along -z with +y up."""
     if (file is None) == (shape_name is None):
@@ -485,8 +488,11 @@ def mesh(
             raise SkinageValueError("--scale-mm", scale_mm or "", "a finite number > 0, millimetres per mesh unit")
     elif scale_mm is not None:
         raise SkinageValueError("--scale-mm", scale_mm, "only with a mesh FILE")
-    subject = subject_from_options(age, sex, skin_type, site, xi, melanin_fraction, blood_fraction_pd,
-                                   blood_fraction_rd, layers, set_values)
+    if from_db is not None:
+        _check_from(ctx)
+    else:
+        subject = subject_from_options(age, sex, skin_type, site, xi, melanin_fraction, blood_fraction_pd,
+                                       blood_fraction_rd, layers, set_values)
     settings = _image_settings(width, height, samples, spp, exposure, seed, threads)
     maps = _variation(variation, variation_size)
     _check_outputs(out, exr)
@@ -505,7 +511,10 @@ def mesh(
     lighting = _key_light(light, (-0.5, 0.6, 0.8), centre, (0.0, 1.0, 0.0), (0.25, 0.35, -1.0), backlight)
     camera, steps = _camera((tuple(eye), tuple(centre), (0.0, 1.0, 0.0), fov), settings)
     with _progress(quiet, maps.profiles + steps) as step:
-        material = _material(subject, photons, settings, maps, not no_sebum, step)
+        if from_db is not None:
+            material = _db_material(ctx, from_db, skin_type, age, xi, not no_sebum, step)
+        else:
+            material = _material(subject, photons, settings, maps, not no_sebum, step)
         image = _render(m, material, lighting, camera, settings, step)
     _write(out, exr, image, settings)
     if not quiet:
