@@ -9,6 +9,7 @@ Modules
 - :mod:`skinage.database.compute`: cells grouped by scattering key; one group computed (reweighted or direct).
 - :mod:`skinage.database.store`: the store's layout, creation and cell writes.
 - :mod:`skinage.database.build`: building (in process or on Dask), dry runs, verification, info.
+- :mod:`skinage.database.query`: a subject's profile from the store (a cell, or interpolated), and exports.
 
 Needs the ``database`` extra (zarr, xarray, dask): ``pip install 'skinage[database]'``.
 """

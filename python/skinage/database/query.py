@@ -47,7 +47,7 @@ import numpy as np
 from skinage.database.cells import AXES, Cell
 from skinage.errors import SkinageValueError
 
-__all__ = ["FORMATS", "export", "fits_of", "query"]
+__all__ = ["FORMATS", "ExportSummary", "export", "fits_of", "query"]
 
 FORMATS = ("csv", "json", "gaussians", "blender", "unreal", "unity")
 PRESET_OF_FORMAT = {"gaussians": "gaussians_normalised", "blender": "blender", "unreal": "unreal", "unity": "unity"}
