@@ -321,7 +321,32 @@ def test_cli_bad_input_is_one_line(db, tmp_path, capsys, args, flag):
 
 # --- render --from ---------------------------------------------------------------------------------------
 
-def test_render_from_a_cell_is_the_render_of_its_direct_run(tmp_path):
+ONE_AXES = Axes(skin_type=("II",), age=(30.0,), xi=(0.0,), sex=("female", "male"))
+
+
+@pytest.fixture(scope="module")
+def one(tmp_path_factory):
+    """One node of age and xi, two sexes; planar and computed directly (no reweighting)."""
+    path = tmp_path_factory.mktemp("one") / "one.zarr"
+    build(path, ONE_AXES, Settings(wavelength_nm=WAVELENGTHS, photons=2000, seed=5, corrugated=False,
+                                   reweight=False, threads=2))
+    return path
+
+
+def test_single_nodes_and_several_sexes(one):
+    assert query(one, "II", 30, 0, sex="male")["subject"]["sex"] == "male"
+    with pytest.raises(SkinageValueError) as err:
+        query(one, "II", 30, 0)  # two sexes: the flag is needed
+    assert err.value.parameter == "--sex" and "choose one" in err.value.accepted
+    with pytest.raises(SkinageValueError) as err:
+        query(one, "II", 30.5, 0, sex="female")
+    assert err.value.parameter == "--age" and err.value.accepted == "30 years, the database's only age node"
+    with pytest.raises(SkinageValueError) as err:
+        query(one, "II", 30, 0.1, sex="female")
+    assert err.value.parameter == "--xi" and err.value.accepted == "0, the database's only xi node"
+
+
+def test_render_from_a_cell_is_the_render_of_its_direct_run(one, tmp_path):
     """A planar store computed directly (no reweighting) holds exactly what pipeline.profile gives with the
     cell's seed; the patch rendered --from it is then the patch rendered from that profile, to float32."""
     import OpenEXR
@@ -330,17 +355,14 @@ def test_render_from_a_cell_is_the_render_of_its_direct_run(tmp_path):
     from skinage.cli.render import _patch_scene
     from skinage.render.scene import Camera, Material, render
 
-    axes = Axes(skin_type=("II",), age=(30.0,), xi=(0.0,))
-    settings = Settings(wavelength_nm=WAVELENGTHS, photons=2000, seed=5, corrugated=False, reweight=False, threads=2)
-    path = tmp_path / "one.zarr"
-    build(path, axes, settings)
     exr = tmp_path / "p.exr"
-    assert main(["render", "patch", "--from", str(path), "--skin-type", "II", "--age", "30", "--xi", "0",
+    assert main(["render", "patch", "--from", str(one), "--skin-type", "II", "--age", "30", "--xi", "0", "--sex", "female",
                  "--width", "24", "--height", "16", "--samples", "1500", "--threads", "2", "--quiet",
                  "--out", str(tmp_path / "p.png"), "--exr", str(exr)]) == 0
     with OpenEXR.File(str(exr)) as f:
         from_db = np.asarray(f.channels()["RGB"].pixels, dtype=float)
-    cell = axes.cells()[0]
+    cell = ONE_AXES.cells()[0]
+    assert cell.sex == "female"
     direct = pipeline.profile(cell.subject, wavelength_nm=np.array(WAVELENGTHS), photons=2000,
                               seed=derived_seed(5, "cell|" + cell.key), threads=2, corrugated=False)
     mesh, lighting, (eye, target, up, fov) = _patch_scene(None, False)
