@@ -389,3 +389,10 @@ def test_render_from_patches_and_grid(db, tmp_path):
                  "--out", str(out)]) == 0
     h, w, _ = np.asarray(Image.open(out)).shape
     assert w > 2 * 16 and h > 3 * 16
+
+
+@pytest.mark.parametrize("command", [["database", "query"], ["database", "export"], ["render", "patch"]])
+def test_help_shows_the_new_flags(capsys, command):
+    assert main([*command, "--help"]) == 0
+    out = capsys.readouterr().out
+    assert "<bool>" not in out and ("--from" in out if command[0] == "render" else "DB" in out)

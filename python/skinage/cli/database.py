@@ -160,11 +160,11 @@ def query_as_typed(db: str, skin_type: str, age: str, xi: str, sex: str | None, 
 @database_app.command("query")
 def query_command(
     db: DbArgument,
-    skin_type: Annotated[str, typer.Option("--skin-type", help="One of the database's skin types.", rich_help_panel=QUERY)],
+    skin_type: Annotated[str, typer.Option("--skin-type", metavar="I-VI", help="One of the database's skin types.", rich_help_panel=QUERY)],
     age: Annotated[str, typer.Option("--age", metavar="YEARS", help="Within the database's age nodes (interpolated between them).", rich_help_panel=QUERY)],
     xi: Annotated[str, typer.Option("--xi", metavar="0-1", help="Within the database's xi nodes (interpolated between them).", rich_help_panel=QUERY)],
-    sex: Annotated[str | None, typer.Option("--sex", help="One of the database's sexes (default: its only one).", rich_help_panel=QUERY)] = None,
-    site: Annotated[str | None, typer.Option("--site", help="One of the database's sites (default: its only one).", rich_help_panel=QUERY)] = None,
+    sex: Annotated[str | None, typer.Option("--sex", metavar="female|male", help="One of the database's sexes (default: its only one).", rich_help_panel=QUERY)] = None,
+    site: Annotated[str | None, typer.Option("--site", metavar="SITE", help="One of the database's sites (default: its only one).", rich_help_panel=QUERY)] = None,
     json_out: JsonOption = False,
 ) -> None:
     """One subject's profile from DB: a cell, or bilinear in age and xi between cells (colour and fits recomputed)."""
