@@ -110,7 +110,8 @@ class Camera:
 @dataclass(frozen=True)
 class Material:
     """
-    The subject's skin for rendering: its profile, the Beckmann roughness used, eta of the stratum
+    The subject's skin for rendering: its profile (a :class:`ProfileResult`, or only the :class:`Fits`
+    the subsurface term reads, from a database query), the Beckmann roughness used, eta of the stratum
     corneum, and optionally the blend of bracketing profiles of heterogeneous skin
     (:mod:`skinage.render.maps`), which then replaces ``profile`` in the subsurface term.
     """
