@@ -47,8 +47,8 @@ from skinage.errors import SkinageValueError
 from skinage.optics import OpticalStack, optical_stack
 from skinage.subject import AGE_RANGE_YEARS, Subject
 
-__all__ = ["COLOUR_SD", "PARAMETERS", "FitModel", "FitResult", "Spectrum", "fit_colour", "fit_spectrum",
-           "read_spectrum_csv"]
+__all__ = ["COLOUR_SD", "PARAMETERS", "FitModel", "FitResult", "Spectrum", "check_parameters", "fit_colour",
+           "fit_spectrum", "lab_of", "read_spectrum_csv"]
 
 # name: (accepted range, unit, meaning)
 PARAMETERS: dict[str, tuple[tuple[float, float], str, str]] = {
@@ -74,8 +74,9 @@ class Spectrum:
 
 def read_spectrum_csv(path: str | Path) -> tuple[Spectrum, list[str]]:
     """
-    A spectrum from a CSV file: two columns, wavelength in nm and reflectance as a fraction or in %
-    (detected: % when any value exceeds 1.5); lines starting with ``#`` and a header line are skipped;
+    A spectrum from a CSV file: wavelength in nm, reflectance as a fraction or in % (detected: % when
+    any value exceeds 1.5) and, optionally, a third column with the measurement's standard deviation in
+    the same unit; lines starting with ``#`` and a header line are skipped;
     commas, semicolons, tabs or spaces separate. Returns the spectrum within 400-700 nm and notes
     (what was ignored, the unit detected).
     """
@@ -92,14 +93,15 @@ def read_spectrum_csv(path: str | Path) -> tuple[Spectrum, list[str]]:
         parts = line.replace(";", ",").replace("\t", ",").replace(" ", ",").split(",")
         parts = [p for p in parts if p]
         try:
-            rows.append((float(parts[0]), float(parts[1])))
+            rows.append((float(parts[0]), float(parts[1]), float(parts[2]) if len(parts) > 2 else float("nan")))
         except (ValueError, IndexError):
             if rows:  # a header is allowed only before the data
                 raise SkinageValueError("SPECTRUM", f"{path}: {line!r}", "lines of two numbers: wavelength (nm), reflectance") from None
-    data = np.array(rows, dtype=float).reshape(-1, 2)
+    data = np.array(rows, dtype=float).reshape(-1, 3)
     notes = []
-    if not np.all(np.isfinite(data)):
-        raise SkinageValueError("SPECTRUM", str(path), "finite numbers only")
+    has_sd = data.shape[0] > 0 and np.all(np.isfinite(data[:, 2]))
+    if not np.all(np.isfinite(data[:, :2])) or (not has_sd and np.isfinite(data[:, 2]).any()):
+        raise SkinageValueError("SPECTRUM", str(path), "finite numbers only, and an SD on every line or on none")
     inside = (data[:, 0] >= VISIBLE_NM[0]) & (data[:, 0] <= VISIBLE_NM[1])
     if (~inside).any():
         notes.append(f"{int((~inside).sum())} values outside 400-700 nm ignored")
@@ -109,11 +111,11 @@ def read_spectrum_csv(path: str | Path) -> tuple[Spectrum, list[str]]:
     if data.shape[0] < 2 or np.any(np.diff(data[:, 0]) <= 0):
         raise SkinageValueError("SPECTRUM", str(path), "at least two distinct wavelengths within 400-700 nm")
     if data[:, 1].max() > 1.5:
-        data[:, 1] /= 100.0
+        data[:, 1:] /= 100.0
         notes.append("reflectance read in %")
-    if data[:, 1].min() < 0 or data[:, 1].max() > 1:
-        raise SkinageValueError("SPECTRUM", str(path), "reflectance between 0 and 1 (or 0 and 100 %)")
-    return Spectrum(data[:, 0], data[:, 1]), notes
+    if data[:, 1].min() < 0 or data[:, 1].max() > 1 or (has_sd and data[:, 2].min() < 0):
+        raise SkinageValueError("SPECTRUM", str(path), "reflectance between 0 and 1 (or 0 and 100 %), SD >= 0")
+    return Spectrum(data[:, 0], data[:, 1], data[:, 2] if has_sd else None), notes
 
 
 @dataclass
@@ -122,7 +124,7 @@ class _Node:
 
     age: float
     reference_mu_a: NDArray  # (layers, wavelengths)
-    exits: list  # per wavelength: (path_mm float64 (n, layers), weight (n,)) of the top exits
+    exits: list  # per wavelength: path_mm (n, layers), weight (n,), DEJ position index (n,) of the top exits
     specular: NDArray
 
 
@@ -135,14 +137,17 @@ class FitModel:
     are not fitted (its melanin fraction).
 
     The corrugated DEJ is placed at ``phases`` positions relative to the beam (seeded phases, the
-    photons shared among them and pooled): a measurement lights many papillae, so the model it is
-    compared with is the average over the junction's position, not one pencil beam's patch.
+    photons shared among them): a measurement lights many papillae, so the model it is compared with
+    is the average over the junction's position, not one pencil beam's patch. The position matters:
+    at 30 years (the deepest papillae) Rd at 650 nm of type IV varies by 6 % from one position to
+    another, five times the Monte Carlo error of 40 000 photons. The standard error of the model is
+    taken over the positions (batch method), so it counts both.
     """
 
     def __init__(self, sex: str = "female", site: str = "forearm", skin_type: str = "II", n_layers: int = 5,
                  ages: tuple[float, ...] = (20.0, 30.0, 40.0, 50.0, 60.0, 70.0, 80.0),
-                 wavelength_nm: tuple[float, ...] = tuple(range(400, 701, 10)), photons: int = 20_000,
-                 seed: int = 1, corrugated: bool = True, phases: int = 8, threads: int | None = None):
+                 wavelength_nm: tuple[float, ...] = tuple(range(400, 701, 10)), photons: int = 32_000,
+                 seed: int = 1, corrugated: bool = True, phases: int = 32, threads: int | None = None):
         from skinage.database.cells import derived_seed
         from skinage.database.compute import Settings, scattering_key
         from skinage.pipeline import check_run_inputs, dej_corrugation, tally_grid, transport_stack
@@ -153,7 +158,9 @@ class FitModel:
         Subject(age_years=ages[-1], sex=sex, site=site, skin_type=skin_type)
         self.sex, self.site, self.skin_type, self.n_layers = sex, site, skin_type, n_layers
         self.wavelength_nm = np.asarray(wavelength_nm, dtype=float)
-        self.phases = phases if corrugated else 1
+        if not (isinstance(phases, int) and phases >= 2):
+            raise SkinageValueError("phases", phases, "a whole number >= 2 (the standard error is taken over them)")
+        self.phases = phases
         self._per_phase = max(2, photons // self.phases)
         self.photons = self._per_phase * self.phases  # the pooled runs count as one of this many photons
         settings = Settings(n_layers=n_layers, wavelength_nm=tuple(self.wavelength_nm), photons=photons, seed=seed,
@@ -174,7 +181,7 @@ class FitModel:
             grid = tally_grid(ref, 10.0)
             exits, specular = [], np.zeros(self.wavelength_nm.size)
             for i in range(self.wavelength_nm.size):
-                paths, weights = [], []
+                paths, weights, phase = [], [], []
                 for k in range(self.phases):  # the DEJ at `phases` positions, photons shared among them
                     corrugation = dej_corrugation(ref, corrugated, derived_seed(seed, f"dej|{key}|{k}"))
                     run = transport.run(transport_stack(ref, i, corrugation), photons=self._per_phase,
@@ -185,8 +192,9 @@ class FitModel:
                     top = run.exits.top
                     paths.append(run.exits.path_mm[top])
                     weights.append(run.exits.weight[top])
+                    phase.append(np.full(int(top.sum()), k, dtype=np.int32))
                     specular[i] += run.r_specular / self.phases
-                exits.append((np.ascontiguousarray(np.concatenate(paths)), np.concatenate(weights)))
+                exits.append((np.ascontiguousarray(np.concatenate(paths)), np.concatenate(weights), np.concatenate(phase)))
             self.nodes.append(_Node(age, reference, exits, specular))
 
     @property
@@ -217,10 +225,13 @@ class FitModel:
         rd = np.empty(self.wavelength_nm.size)
         se = np.empty(self.wavelength_nm.size)
         grad = np.zeros((self.wavelength_nm.size, len(free_abs)))
-        for i, (path, weight) in enumerate(node.exits):
+        for i, (path, weight, phase) in enumerate(node.exits):
             w = weight * np.exp(-(path @ delta[:, i]))  # [Hay01]
-            rd[i] = w.sum() / self.photons
-            se[i] = math.sqrt(max(float(w @ w) / self.photons - rd[i] ** 2, 0.0) / (self.photons - 1))
+            # Rd of each DEJ position; their mean is the estimate, their spread its standard error (the
+            # batch method over positions: it counts the junction's position as well as the photons).
+            per_phase = np.bincount(phase, weights=w, minlength=self.phases) / self._per_phase
+            rd[i] = per_phase.mean()
+            se[i] = per_phase.std(ddof=1) / math.sqrt(self.phases)
             d_rd_d_mu = -(path.T @ w) / self.photons  # exact: d/d mu_a,k of sum w exp(-L.delta) / N
             for k, d in enumerate(dmu):
                 grad[i, k] = d_rd_d_mu @ d[:, i]
@@ -286,13 +297,13 @@ class FitResult:
         }
 
 
-def _check_free(model: FitModel, free: list[str], fixed: dict[str, float]) -> dict[str, float]:
+def check_parameters(free: list[str], fixed: dict[str, float]) -> None:
+    """The free names and the fixed values checked against :data:`PARAMETERS` (before any set-up)."""
     for name in free:
         if name not in PARAMETERS:
             raise SkinageValueError("--free", name, "a comma list of " + ", ".join(PARAMETERS))
     if len(set(free)) != len(free) or not free:
         raise SkinageValueError("--free", ",".join(free), "distinct parameters, at least one")
-    values = dict(model.defaults, age=float(np.mean(model.ages)))
     for name, value in fixed.items():
         if name not in PARAMETERS:
             raise SkinageValueError("--fix", name, "NAME=VALUE with NAME one of " + ", ".join(PARAMETERS))
@@ -301,7 +312,13 @@ def _check_free(model: FitModel, free: list[str], fixed: dict[str, float]) -> di
         (lo, hi), unit, _ = PARAMETERS[name]
         if not (isinstance(value, (int, float)) and math.isfinite(value) and lo <= value <= hi):
             raise SkinageValueError("--fix", f"{name}={value}", f"{name} in [{lo:g}, {hi:g}] {unit}")
-        values[name] = float(value)
+
+
+def _check_free(model: FitModel, free: list[str], fixed: dict[str, float]) -> dict[str, float]:
+    """The starting values: the model's defaults, the mean node age, then ``fixed``; all checked."""
+    check_parameters(free, fixed)
+    values = dict(model.defaults, age=float(np.mean(model.ages)))
+    values.update({name: float(value) for name, value in fixed.items()})
     if "age" not in free and not model.ages[0] <= values["age"] <= model.ages[-1]:
         raise SkinageValueError("--fix", f"age={values['age']:g}", f"age within the set-up's nodes {model.ages}")
     return values
@@ -318,21 +335,16 @@ def _solve(model: FitModel, free: list[str], values: dict[str, float], residual_
     def unpack(x):
         return dict(values, **{n: float(v) for n, v in zip(free, lo + x * scale)})
 
-    cache: dict[bytes, tuple] = {}
+    def residual(x):
+        return residual_and_jac(unpack(x), False)[0]
 
-    def evaluate(x):
-        key = x.tobytes()
-        if key not in cache:
-            cache.clear()
-            r, j, _se = residual_and_jac(unpack(x))
-            cache[key] = (r, j * scale[None, :])
-        return cache[key]
+    def jacobian(x):
+        return residual_and_jac(unpack(x), True)[1] * scale[None, :]
 
     x0 = np.clip((np.array([values[n] for n in free]) - lo) / scale, 0.0, 1.0)
-    result = least_squares(lambda x: evaluate(x)[0], x0, jac=lambda x: evaluate(x)[1], bounds=(0.0, 1.0),
-                           method="trf", x_scale=1.0)
+    result = least_squares(residual, x0, jac=jacobian, bounds=(0.0, 1.0), method="trf", x_scale=1.0)
     best = unpack(result.x)
-    r, j, se = residual_and_jac(best)
+    r, j, se = residual_and_jac(best, True)
     m, p = r.size, len(free)
     s2 = (noise_sd**2) if noise_sd is not None else (float(r @ r) / (m - p) if m > p else float("nan"))
     jtj = j.T @ j
@@ -377,8 +389,8 @@ def fit_spectrum(model: FitModel, spectrum: Spectrum, free: list[str], fixed: di
 
     measured_sd = np.zeros(inside.sum()) if spectrum.sd is None else np.interp(wl[inside], spectrum.wavelength_nm, spectrum.sd)
 
-    def residual_and_jac(v):
-        model_rd, jac, se = model.spectrum(v, list(free), specular=specular_included)
+    def residual_and_jac(v, with_jacobian):
+        model_rd, jac, se = model.spectrum(v, list(free) if with_jacobian else [], specular=specular_included)
         return model_rd[inside] - measured, jac[inside], np.hypot(se[inside], measured_sd)
 
     best, stderr, correlation, undetermined, r = _solve(model, list(free), values, residual_and_jac, None)
@@ -386,14 +398,18 @@ def fit_spectrum(model: FitModel, spectrum: Spectrum, free: list[str], fixed: di
                      measured + r, "spectrum")
 
 
-def lab_of(reflectance: NDArray, wavelength_nm: NDArray) -> NDArray:
-    """CIELAB (D65, 2 degree, white Y = 1) of a reflectance spectrum [CIE15]."""
+def _xyz_to_lab(xyz: NDArray) -> NDArray:
+    """CIELAB of XYZ (white Y = 1) under D65, 2 degree [CIE15] (colour-science)."""
     import colour
 
+    return colour.XYZ_to_Lab(xyz, colour.CCS_ILLUMINANTS["CIE 1931 2 Degree Standard Observer"]["D65"])
+
+
+def lab_of(reflectance: NDArray, wavelength_nm: NDArray) -> NDArray:
+    """CIELAB (D65, 2 degree, white Y = 1) of a reflectance spectrum [CIE15]."""
     from skinage.colour import spectrum_to_xyz
 
-    white = colour.xy_to_XYZ(colour.CCS_ILLUMINANTS["CIE 1931 2 Degree Standard Observer"]["D65"])
-    return colour.XYZ_to_Lab(spectrum_to_xyz(reflectance, wavelength_nm), colour.XYZ_to_xy(white))
+    return _xyz_to_lab(spectrum_to_xyz(reflectance, wavelength_nm))
 
 
 def fit_colour(model: FitModel, lab: tuple[float, float, float], free: list[str],
@@ -406,17 +422,23 @@ def fit_colour(model: FitModel, lab: tuple[float, float, float], free: list[str]
     values = _check_free(model, list(free), fixed or {})
     target = np.asarray(lab, dtype=float)
     wl = model.wavelength_nm
-    h = 1e-6
+    h = 1e-7
 
-    def residual_and_jac(v):
-        spectrum, jac, se = model.spectrum(v, list(free), specular=specular_included)
-        base = lab_of(spectrum, wl)
-        dlab = np.empty((3, len(free)))
-        for k in range(len(free)):  # Lab is smooth in the spectrum: a forward difference along dR/dtheta
-            dlab[:, k] = (lab_of(spectrum + h * jac[:, k], wl) - base) / h
-        # the model's noise in Lab, bounded as the sum over wavelengths of |dLab/dR_l| se_l
-        d_lab_d_r = np.stack([(lab_of(spectrum + h * np.eye(wl.size)[l], wl) - base) / h for l in range(wl.size)], axis=1)
-        return base - target, dlab, np.abs(d_lab_d_r) @ se
+    from skinage.colour import spectrum_to_xyz, xyz_weights
+
+    weights = xyz_weights(wl)  # (n_lambda, 3): XYZ = R @ weights
+
+    def residual_and_jac(v, with_jacobian):
+        spectrum, jac, se = model.spectrum(v, list(free) if with_jacobian else [], specular=specular_included)
+        xyz = spectrum_to_xyz(spectrum, wl)
+        base = _xyz_to_lab(xyz)
+        if not with_jacobian:
+            return base - target, None, None
+        # dLab/dR = dLab/dXYZ . dXYZ/dR; dLab/dXYZ by a forward difference (CIELAB is smooth away from black)
+        d_lab_d_xyz = np.stack([(_xyz_to_lab(xyz + h * np.eye(3)[c]) - base) / h for c in range(3)], axis=1)
+        d_lab_d_r = d_lab_d_xyz @ weights.T  # (3, n_lambda)
+        # the model's noise in Lab, bounded by the sum over wavelengths of |dLab/dR_l| se_l
+        return base - target, d_lab_d_r @ jac, np.abs(d_lab_d_r) @ se
 
     best, stderr, correlation, undetermined, r = _solve(model, list(free), values, residual_and_jac, COLOUR_SD)
     return FitResult(best, tuple(free), stderr, correlation, tuple(undetermined), np.array([0.0, 1.0, 2.0]),

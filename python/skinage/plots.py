@@ -34,7 +34,7 @@ from matplotlib.ticker import LogLocator, NullLocator
 if TYPE_CHECKING:
     from skinage.results import ProfileResult
 
-__all__ = ["SPECTRAL_PROFILE_NM", "profile_figures", "compare_figure"]
+__all__ = ["SPECTRAL_PROFILE_NM", "compare_figure", "fit_figure", "profile_figures"]
 
 SPECTRAL_PROFILE_NM = (450.0, 550.0, 650.0)  # spectral profiles drawn beside the RGB ones
 ABSORPTION_DEPTH_NM = 550.0  # [IG15] Fig. 4 left
@@ -260,4 +260,30 @@ def compare_figure(results: Sequence[ProfileResult], labels: Sequence[str], path
     ax_swatch.axis("off")
     s = results[0].subject
     fig.suptitle(f"{s.sex} {s.site}, type {s.skin_type}: " + " vs ".join(labels), fontsize=11)
+    return _save(fig, Path(path))
+
+
+def fit_figure(result, path: str | Path) -> Path:
+    """
+    A spectrum fit (:class:`skinage.fit.FitResult` of kind "spectrum"): the measured and fitted
+    reflectance against wavelength, the fitted parameters with their standard deviations in the
+    legend, and the residuals below.
+    """
+    fig = Figure(figsize=(6.4, 5.2))
+    top, bottom = fig.subplots(2, 1, sharex=True, gridspec_kw={"height_ratios": [3, 1]})
+    label = ", ".join(
+        f"{name} {result.values[name]:.4g}" + ("" if result.stderr.get(name) is None else f" ± {result.stderr[name]:.2g}")
+        for name in result.free
+    )
+    top.plot(result.wavelength_nm, result.measured, "o", ms=3, color="black", label="measured")
+    top.plot(result.wavelength_nm, result.fitted, "-", color="tab:red", label=f"model: {label}")
+    top.set_ylabel("reflectance")
+    top.legend(fontsize=8)
+    top.grid(alpha=0.3)
+    bottom.axhline(0.0, color="grey", lw=0.8)
+    bottom.plot(result.wavelength_nm, result.fitted - result.measured, "-o", ms=2, color="tab:red")
+    bottom.set_xlabel("wavelength (nm)")
+    bottom.set_ylabel("model − measured")
+    bottom.grid(alpha=0.3)
+    fig.tight_layout()
     return _save(fig, Path(path))

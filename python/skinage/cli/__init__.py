@@ -17,6 +17,7 @@ from skinage.cli import profile as _profile  # noqa: F401,E402
 from skinage.cli import demo as _demo  # noqa: F401,E402
 from skinage.cli import render as _render  # noqa: F401,E402
 from skinage.cli import database as _database  # noqa: F401,E402
+from skinage.cli import fit as _fit  # noqa: F401,E402
 
 EXIT_BAD_INPUT = 2
 EXIT_INTERRUPTED = 130  # 128 + SIGINT, the shell's convention
