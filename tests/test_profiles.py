@@ -3,7 +3,7 @@
 import numpy as np
 import pytest
 from scipy.integrate import quad
-from scipy.optimize import brentq
+from scipy.optimize import brentq, least_squares, nnls
 
 from skinage.colour import spectrum_to_linear_srgb
 from skinage.errors import SkinageValueError
@@ -21,7 +21,9 @@ from skinage.profiles import (
     gaussian_ring_fraction,
     rgb_profile,
 )
-from skinage.profiles import _projected_residual
+from skinage.pipeline import profile as pipeline_profile
+from skinage.profiles import INITIAL_VARIANCE_MM2, _variable_projection
+from skinage.subject import Subject
 
 EDGES_MM = np.linspace(0.0, 10.0, 1001)  # dr = 0.01 mm to 10 mm: docs/science-notes.md §8's suggested grid
 AREAS_MM2 = np.pi * np.diff(EDGES_MM**2)
@@ -41,6 +43,57 @@ def burley_density_cb15(albedo, d_mm, r_mm):
 
 def profile_from_ring_fractions(fractions, overflow=np.zeros(3)):
     return RgbProfile(EDGES_MM, fractions / AREAS_MM2[:, None], np.asarray(overflow, dtype=float))
+
+
+def reference_projected_residual(edges, data, log_v):
+    """
+    The reference for the six-Gaussian search: the residual B W - D on every ring, stacked over the
+    channels, with NNLS weights on the full ring problem (scipy nnls [LH74]) and its Jacobian by [GP73]
+    Eq. 4.12 (one column per parameter): for channel c with positive weights on P and Q R = B_P,
+    d r_c / d theta_k = P_perp (d b_k) w_kc - Q R^-T e_k (d b_k^T r_c), zero for k outside P.
+    """
+    variance = np.exp(log_v)
+    half_r2_over_v = (edges**2)[:, None] / (2.0 * variance[None, :])
+    basis = gaussian_ring_fraction(edges, variance)
+    d_basis = np.diff(-np.exp(-half_r2_over_v) * half_r2_over_v, axis=0)
+    weights = np.stack([nnls(basis, data[:, c])[0] for c in range(data.shape[1])], axis=1)
+    residual = basis @ weights - data
+    jacobian = np.zeros((data.shape[0], data.shape[1], log_v.size))
+    for c in range(data.shape[1]):
+        active = np.flatnonzero(weights[:, c] > 0.0)
+        if active.size:
+            q, r = np.linalg.qr(basis[:, active])
+            moved = d_basis[:, active] * weights[active, c]
+            along = d_basis[:, active].T @ residual[:, c]
+            jacobian[:, c, active] = moved - q @ (q.T @ moved) - q @ np.linalg.solve(r.T, np.diag(along))
+    return residual.ravel(), jacobian.reshape(-1, log_v.size)
+
+
+def reference_search_cost(rgb):
+    """
+    The objective sum_c ||E_c - fit_c||^2 / ||E_c||^2 at the minimum found by a different search:
+    scipy's trust-region-reflective least squares on the 3 x n_r-row residual above, from the fit's start,
+    bounds and tolerances (1e-12).
+    """
+    data = rgb.ring_fraction_rgb / np.linalg.norm(rgb.ring_fraction_rgb, axis=0)
+    edges = rgb.radius_edges_mm
+    bounds = (np.log(0.1 * edges[1] ** 2), np.log((10.0 * edges[-1]) ** 2))
+    search = least_squares(
+        lambda x: reference_projected_residual(edges, data, x)[0], np.log(INITIAL_VARIANCE_MM2),
+        jac=lambda x: reference_projected_residual(edges, data, x)[1], bounds=bounds, method="trf",
+        ftol=1e-12, xtol=1e-12, gtol=1e-12,
+    )  # fmt: skip
+    return 2.0 * search.cost
+
+
+@pytest.fixture(scope="module")
+def skin_profiles():
+    """Two Monte Carlo profiles: a type I 50-year-old (5 layers) and a type VI 20-year-old (3 layers)."""
+    return [
+        pipeline_profile(Subject(skin_type="I", age_years=50), photons=20000, wavelength_nm="400:700:20").rgb,
+        pipeline_profile(Subject(skin_type="VI", age_years=20), n_layers=3, photons=20000,
+                         wavelength_nm="400:700:20").rgb,
+    ]  # fmt: skip
 
 
 class TestKernels:
@@ -174,27 +227,45 @@ class TestSixGaussians:
             rtol=1e-14,
         )
 
-    def test_projected_jacobian_matches_central_differences(self):
-        # [GP73]'s derivative of the NNLS-projected residual against a different method: central
-        # differences of the residual itself (step 1e-6 in log v: truncation ~1e-12, rounding ~1e-10).
-        # The data mix Gaussians of other variances plus a channel the first column cannot serve, so
-        # some weights sit at zero (columns without derivative) and the residual is far from zero.
+    def test_objective_derivatives_match_central_differences(self):
+        # The search's gradient and exact Hessian against a different method: central differences of the
+        # objective and of the gradient (steps 1e-6 and 1e-5 in log v: truncation ~1e-12 and ~1e-10, rounding
+        # ~1e-10 and ~1e-11 of the largest entry). Its Gauss-Newton matrix must be 2 J^T J with J the
+        # reference Jacobian on every ring, itself checked against central differences of the reference
+        # residual (step 1e-6). The data mix Gaussians of other variances plus a channel the first column
+        # cannot serve, so some weights sit at zero (columns without derivative) and the residual is far
+        # from zero.
         rings = gaussian_ring_fraction(EDGES_MM, [0.002, 0.03, 0.4, 2.0, 9.0, 30.0]) @ np.array(
             [[0.3, 0.0, 0.1], [0.2, 0.5, 0.0], [0.0, 0.2, 0.3], [0.1, 0.1, 0.2], [0.2, 0.0, 0.1], [0.05, 0.0, 0.3]]
         )
         log_v = np.log([0.006, 0.05, 0.3, 1.1, 3.5, 12.0])
-        residual, jacobian = _projected_residual(EDGES_MM, rings, log_v)
-        assert np.abs(residual).max() > 1e-3  # not at a fit
-        step = 1e-6
-        numeric = np.stack(
-            [
-                (_projected_residual(EDGES_MM, rings, log_v + step * e)[0]
-                 - _projected_residual(EDGES_MM, rings, log_v - step * e)[0]) / (2 * step)
-                for e in np.eye(6)
-            ],
-            axis=1,
-        )  # fmt: skip
+        at = _variable_projection(EDGES_MM, rings, log_v)
+        residual, jacobian = reference_projected_residual(EDGES_MM, rings, log_v)
+        assert np.abs(residual).max() > 1e-3 and np.any(at.weights == 0)
+        assert at.cost == pytest.approx(residual @ residual, rel=1e-12)
+
+        def central(f, step):
+            return np.stack([(f(log_v + step * e) - f(log_v - step * e)) / (2 * step) for e in np.eye(6)], axis=-1)
+
+        gradient = central(lambda x: _variable_projection(EDGES_MM, rings, x).cost, 1e-6)
+        np.testing.assert_allclose(at.gradient, gradient, atol=1e-7 * np.abs(gradient).max())
+        hessian = central(lambda x: _variable_projection(EDGES_MM, rings, x).gradient, 1e-5)
+        np.testing.assert_allclose(at.hessian, hessian, atol=1e-7 * np.abs(hessian).max())
+        numeric = central(lambda x: reference_projected_residual(EDGES_MM, rings, x)[0], 1e-6)
         np.testing.assert_allclose(jacobian, numeric, atol=1e-7 * np.abs(numeric).max())
+        np.testing.assert_allclose(at.gradient, 2 * jacobian.T @ residual, atol=1e-12 * np.abs(at.gradient).max())
+        gauss_newton = 2 * jacobian.T @ jacobian
+        np.testing.assert_allclose(at.gauss_newton, gauss_newton, atol=1e-10 * np.abs(gauss_newton).max())
+
+    def test_reaches_the_minimum_of_a_reference_search_on_skin_profiles(self, skin_profiles):
+        # The fit's objective (the sum over channels of the squared relative errors it reports) against the
+        # minimum a different search finds from the same start (scipy least squares on every ring, above):
+        # no worse than 1 part in 1e6 (on the profiles of bench/bench_fit.py the two agree to ~3e-11).
+        for rgb in skin_profiles:
+            fit = fit_six_gaussians(rgb)
+            reference = reference_search_cost(rgb)
+            assert np.sum(fit.fit_error**2) <= reference * (1 + 1e-6)
+            assert np.sum(fit.fit_error**2) == pytest.approx(reference, rel=1e-6)
 
     def test_rejects_bad_start(self):
         rings = gaussian_ring_fraction(EDGES_MM, DEON_2007_VARIANCE_MM2) @ np.full((6, 3), 0.1)

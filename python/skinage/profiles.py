@@ -36,16 +36,23 @@ References
 [LH74] Lawson & Hanson (1974) Solving Least Squares Problems, ch. 23 (NNLS; scipy.optimize.nnls).
 [GP73] Golub & Pereyra (1973) SIAM J. Numer. Anal. 10:413, "The differentiation of pseudo-inverses and
        nonlinear least squares problems whose variables separate" (variable projection, its Jacobian).
+[NW06] Nocedal & Wright (2006) Numerical Optimization, 2nd ed., Springer, section 10.1 (the least-squares
+       Hessian J^T J + sum_j r_j grad^2 r_j).
+[MNT04] Madsen, Nielsen & Tingleff (2004) Methods for Non-Linear Least Squares Problems, 2nd ed., IMM, DTU:
+       section 3.2 (Levenberg-Marquardt, the damping update), section 3.4 (hybrid with Newton-type steps).
+[Be82] Bertsekas (1982) SIAM J. Control Optim. 20:221, "Projected Newton methods for optimization problems
+       with simple constraints" (the bounds).
 """
 
 from __future__ import annotations
 
 from dataclasses import dataclass, replace
-from typing import Callable
+from typing import Callable, NamedTuple
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
-from scipy.optimize import least_squares, minimize_scalar, nnls
+from scipy.linalg.lapack import dgeqrf
+from scipy.optimize import minimize_scalar, nnls
 
 from skinage.colour import srgb_weights
 from skinage.errors import SkinageValueError
@@ -329,38 +336,154 @@ class BurleyFit:
         )
 
 
-def _nnls_weights(basis: NDArray, data: NDArray) -> NDArray:
-    """Non-negative weights (n_g, n_c) minimising ||basis w_c - data_c|| per channel [LH74]."""
-    return np.stack([nnls(basis, data[:, c])[0] for c in range(data.shape[1])], axis=1)
-
-
-def _projected_residual(edges: NDArray, data: NDArray, log_v: NDArray) -> tuple[NDArray, NDArray]:
+def _nnls_weights(basis: NDArray, data: NDArray) -> tuple[NDArray, NDArray, NDArray]:
     """
-    Residual r = B W - D of the six-Gaussian fit at log-variances ``log_v``, with W the NNLS weights
-    [LH74], stacked as ``(B W - D).ravel()``, and its exact Jacobian with respect to ``log_v`` [GP73].
+    Non-negative weights W (n_g, n_c) minimising ||basis w_c - data_c|| per channel [LH74], the basis's
+    triangular factor T_B (n_g, n_g) and the squared residual norms ||basis w_c - data_c||^2 (n_c,).
 
-    For channel c with positive weights on the columns P, r_c = -(I - Q Q^T) d_c where Q R = B_P, and
-    d r_c / d theta_k = P_perp (d b_k) w_kc - Q R^-T e_k (d b_k^T r_c) for k in P [GP73, Eq. 4.12 with one
-    column per parameter]; a column at zero weight stays at zero for small changes, so it has no
-    derivative. d b_k / d log v_k is the ring integral of v d/dv of the Gaussian's CDF term:
-    diff(-exp(-r^2 / 2v) r^2 / 2v) over the ring edges.
+    NNLS runs on the thin-QR-compressed problem: with [B D] = Q T (Householder QR, LAPACK dgeqrf),
+    ||B w - d_c||^2 = ||T_B w - t_c||^2 + ||T[n_g:, n_g + c]||^2, where T_B and t_c are the first n_g rows of
+    T's basis and data columns and the last term, d_c's part outside span(B), does not depend on w
+    [LH74, ch. 23 for NNLS and the orthogonal reduction of ch. 11].
     """
-    variance = np.exp(log_v)
-    half_r2_over_v = (edges**2)[:, None] / (2.0 * variance[None, :])
-    basis = gaussian_ring_fraction(edges, variance)
-    d_basis = np.diff(-np.exp(-half_r2_over_v) * half_r2_over_v, axis=0)
-    weights = _nnls_weights(basis, data)
-    residual = basis @ weights - data
-    jacobian = np.zeros((data.shape[0], data.shape[1], log_v.size))
-    for c in range(data.shape[1]):
+    n_g = basis.shape[1]
+    t = np.triu(dgeqrf(np.hstack([basis, data]))[0][: n_g + data.shape[1]])
+    tri, top, outside = t[:n_g, :n_g], t[:n_g, n_g:], t[n_g:, n_g:]
+    weights = np.stack([nnls(tri, top[:, c])[0] for c in range(data.shape[1])], axis=1)
+    residual_sq = np.sum((tri @ weights - top) ** 2, axis=0) + np.sum(outside**2, axis=0)
+    return weights, tri, residual_sq
+
+
+class _Projection(NamedTuple):
+    """The variable-projection objective of the six-Gaussian fit at one point, with its derivatives."""
+
+    cost: float  # sum_c ||B W - D||^2 over the channels, W the NNLS weights
+    gradient: NDArray  # (n_g,), d cost / d log v
+    gauss_newton: NDArray  # (n_g, n_g), 2 J^T J with J the Jacobian of the projected residual
+    hessian: NDArray  # (n_g, n_g), the exact second derivative of the cost
+    weights: NDArray  # (n_g, n_c)
+
+
+def _variable_projection(edges: NDArray, data: NDArray, log_v: NDArray) -> _Projection:
+    """
+    The fit's objective f(theta) = sum_c ||B W - D||^2 at log-variances theta = ``log_v``, W the NNLS
+    weights [LH74], with its gradient, Gauss-Newton matrix and exact Hessian [GP73].
+
+    Basis: b_k = e(r_a) - e(r_b) over each ring with e = exp(-h), h = r^2 / 2 v_k at the ring edges [dL07];
+    as dh / dtheta_k = -h, its derivatives are the same differences of h e and (h^2 - h) e, so one exp per
+    (ring edge, variance) gives all three.
+
+    With the weights held at their optimum (d F / d w_c = 0 on the positive weights, w = 0 elsewhere),
+    f(theta) = min_w F(theta, w) with F = sum_c ||sum_k b_k w_kc - d_c||^2, and with r_c = B w_c - d_c:
+
+    - gradient [GP73]: d f / d theta_k = d F / d theta_k = 2 sum_c w_kc (d b_k)^T r_c;
+    - Hessian: the Schur complement F_tt - F_tw F_ww^-1 F_wt over each channel's positive weights P (the
+      implicit function theorem for w(theta); [NW06] section 10.1 for its J^T J + sum r grad^2 r split),
+      with F_tt = 2 sum_c [w_c w_c^T * (dB^T dB) + diag(w_c * (d^2 B)^T r_c)], F_ww = 2 B_P^T B_P and
+      F_wt[j, k] = 2 [w_kc b_j^T d b_k + delta_jk (d b_k)^T r_c];
+    - Gauss-Newton matrix 2 sum_c J_c^T J_c of the projected residual J_c = P_perp dB_P W_c
+      - Q R^-T diag((dB_P)^T r_c) (Q R = B_P; [GP73] Eq. 4.12 with one column per parameter). As P_perp dB W
+      and Q A are orthogonal, J_c^T J_c = W dB^T dB W - Y^T Y + A^T A with Y = R^-T B_P^T dB W and
+      A = R^-T diag(dB^T r_c) on P, and the Hessian's Schur term is 2 (Y + A)^T (Y + A).
+
+    R is the triangular factor of B_P: T_B itself when every weight is positive, else the factor of T_B's
+    columns P. The inner products come from one product of the 1000 x 18 matrix [B dB d^2 B] with
+    [B dB d^2 B D]; r_c enters them as B w_c - d_c (its norm from the QR, without cancellation).
+    """
+    n_g, n_c = log_v.size, data.shape[1]
+    h = (0.5 * edges**2)[:, None] * np.exp(-log_v)[None, :]
+    e = np.exp(-h)
+    he = h * e
+    stacked = np.hstack([e, he, (h - 1.0) * he])
+    columns = stacked[:-1] - stacked[1:]  # [B, dB, d^2 B]
+    basis = columns[:, :n_g]
+    weights, tri, residual_sq = _nnls_weights(basis, data)
+    gram = columns.T @ np.hstack([columns, data])
+    b_d, dd, d_r, d2_r = gram[:n_g, n_g:2 * n_g], gram[n_g:2 * n_g, n_g:2 * n_g], gram[n_g:, :n_g], gram[n_g:, -n_c:]
+    along_curv = d_r @ weights - d2_r  # [dB^T r_c; d^2 B^T r_c], (2 n_g, n_c)
+    along, curvature = along_curv[:n_g], along_curv[n_g:]
+    full = [c for c in range(n_c) if np.all(weights[:, c] > 0.0)]
+    blocks = [(tri, np.arange(n_g), full)] if full else []
+    for c in range(n_c):
         active = np.flatnonzero(weights[:, c] > 0.0)
-        if active.size == 0:
-            continue
-        q, r = np.linalg.qr(basis[:, active])
-        moved = d_basis[:, active] * weights[active, c]
-        along = d_basis[:, active].T @ residual[:, c]
-        jacobian[:, c, active] = moved - q @ (q.T @ moved) - q @ np.linalg.solve(r.T, np.diag(along))
-    return residual.ravel(), jacobian.reshape(-1, log_v.size)
+        if 0 < active.size < n_g:
+            blocks.append((np.linalg.qr(tri[:, active], mode="r"), active, [c]))
+    ys, as_ = [np.zeros((0, n_g))], [np.zeros((0, n_g))]
+    for r, active, chans in blocks:  # Y and A of each channel: one triangular solve per factor R
+        k, m = active.size, len(chans) * n_g
+        rhs = [b_d[active] * weights[None, :, c] for c in chans] + [np.diag(along[active, c]) for c in chans]
+        solved = np.linalg.solve(r.T, np.hstack(rhs))
+        for i in range(len(chans)):
+            ys.append(solved[:, i * n_g:(i + 1) * n_g])
+            a = np.zeros((k, n_g))
+            a[:, active] = solved[:, m + i * k:m + (i + 1) * k]
+            as_.append(a)
+    y, a = np.vstack(ys), np.vstack(as_)
+    moved = (weights @ weights.T) * dd  # sum_c w_c w_c^T * (dB^T dB)
+    gauss_newton = moved - y.T @ y + a.T @ a
+    hessian = moved + np.diag((weights * curvature).sum(axis=1)) - (y + a).T @ (y + a)
+    gradient = (weights * along).sum(axis=1)
+    return _Projection(float(residual_sq.sum()), 2.0 * gradient, 2.0 * gauss_newton, 2.0 * hessian, weights)
+
+
+# Search controls: the tolerances of scipy least_squares as the fit used them (1e-12); the switch from
+# Gauss-Newton to the exact Hessian once a step gains less than this fraction of the cost ([MNT04] section
+# 3.4). The switch decides which local minimum the search ends in: at 1e-4 and 1e-3 it ended in the one of
+# the trust-region least-squares search on each of 34 Monte Carlo profiles (bench/bench_fit.py's 18, and
+# types I, II, IV, V at 30 and 65 years, 5 and 3 layers, 5000 photons, 400:700:25 nm, seed 2); at 1e-2 in
+# a worse one (by 2-3 %) on three of the latter.
+_FTOL = _XTOL = 1e-12
+_SWITCH_TO_NEWTON = 1e-4
+_MAX_STEPS = 600
+
+
+def _search_log_variances(edges: NDArray, data: NDArray, x0: NDArray, lower: float, upper: float) -> NDArray:
+    """
+    Minimise :func:`_variable_projection`'s cost over log-variances in [lower, upper], from ``x0``.
+
+    Levenberg-Marquardt ([MNT04] section 3.2: mu_0 = 1e-3 max diag, on a gain
+    mu *= max(1/3, 1 - (2 rho - 1)^3) with rho = gain / predicted gain, on a loss mu *= nu, nu *= 2), first
+    on the Gauss-Newton matrix, then, once a step gains less than ``_SWITCH_TO_NEWTON`` of the cost, on the
+    exact Hessian wherever it is positive definite ([MNT04] section 3.4's hybrid: Gauss-Newton converges
+    only linearly on a fit with a residual of several per cent, Newton quadratically). The step solves
+    (M + mu I) p = -g through the eigen-decomposition of M. Bounds: a projected step [Be82], holding at its
+    bound a variable the gradient pushes outward, and clipping the rest. Stops when a Newton step gains, or
+    would gain, at most ``_FTOL`` of the cost, or the step is at most ``_XTOL`` (``_XTOL`` + |x|).
+    """
+    x = x0.copy()
+    at = _variable_projection(edges, data, x)
+    newton = False
+    mu, nu = 1e-3 * np.abs(np.diag(at.gauss_newton)).max(), 2.0
+    for _ in range(_MAX_STEPS):
+        free = ~(((x <= lower) & (at.gradient > 0)) | ((x >= upper) & (at.gradient < 0)))
+        if not np.any(at.gradient[free]):
+            break  # stationary (e.g. no channel has a positive weight)
+        lam, vec = np.linalg.eigh(at.hessian[np.ix_(free, free)]) if newton else (None, None)
+        exact = newton and lam[0] > 0.0  # the Hessian where it is positive definite, else Gauss-Newton
+        model = at.hessian if exact else at.gauss_newton
+        if not exact:
+            lam, vec = np.linalg.eigh(model[np.ix_(free, free)])
+        step = np.zeros_like(x)
+        step[free] = -vec @ ((vec.T @ at.gradient[free]) / (lam + mu))
+        trial = np.clip(x + step, lower, upper)
+        step = trial - x
+        predicted = -(at.gradient @ step + 0.5 * step @ model @ step)
+        if np.linalg.norm(step) <= _XTOL * (_XTOL + np.linalg.norm(x)) or (exact and predicted <= _FTOL * at.cost):
+            break
+        new = _variable_projection(edges, data, trial) if predicted > 0.0 else at
+        gain = at.cost - new.cost
+        if gain > 0.0:
+            converged = exact and gain <= _FTOL * at.cost
+            newton = newton or gain <= _SWITCH_TO_NEWTON * at.cost
+            x, at = trial, new
+            mu *= max(1.0 / 3.0, 1.0 - (2.0 * gain / predicted - 1.0) ** 3)
+            nu = 2.0
+            if converged:
+                break
+        else:
+            mu = nu * max(mu, np.finfo(float).eps * np.abs(np.diag(model)).max())
+            nu *= 2.0
+    return x
 
 
 def fit_six_gaussians(
@@ -369,12 +492,13 @@ def fit_six_gaussians(
     """
     Six Gaussians with shared variances and non-negative per-channel weights [dL07].
 
-    Variable projection: for fixed variances the weights are the NNLS solution per channel [LH74]; the
-    six log-variances are found by a bounded nonlinear least-squares search (scipy ``least_squares``,
-    trust-region reflective, with the exact Jacobian of the projected residual [GP73]) on the stacked
-    residuals of the three channels. The residual is on ring
-    fractions, i.e. on 2 pi r R(r) dr (module Conventions). Each channel is scaled by its norm, so the
-    search minimises the sum over channels of the squared relative errors reported as ``fit_error``.
+    Variable projection: for fixed variances the weights are the NNLS solution per channel [LH74] (on the
+    QR-compressed n_g-row problem); the six log-variances are found by a bounded Levenberg-Marquardt search
+    on the stacked residuals of the three channels, Gauss-Newton with the exact Jacobian of the projected
+    residual [GP73] at first and Newton with the exact Hessian of the projected objective near the minimum
+    [MNT04] (see ``_search_log_variances``). The residual is on ring fractions, i.e. on 2 pi r R(r) dr (module
+    Conventions). Each channel is scaled by its norm, so the search minimises the sum over channels of the
+    squared relative errors reported as ``fit_error``.
     A channel that is negative overall (monochromatic light outside the sRGB gamut) gets zero weights
     and a fit error of 1: non-negative Gaussians cannot represent it.
 
@@ -396,7 +520,7 @@ def fit_six_gaussians(
 
     References
     ----------
-    [dL07] section 14.4; [LH74]; [GP73]; docs/science-notes.md §8.
+    [dL07] section 14.4; [LH74]; [GP73]; [MNT04]; [Be82]; docs/science-notes.md §8.
     """
     v0 = np.asarray(initial_variance_mm2, dtype=float)
     if v0.shape != (6,) or not np.all(v0 > 0):
@@ -410,22 +534,9 @@ def fit_six_gaussians(
     log_bounds = (np.log(0.1 * edges[1] ** 2), np.log((10.0 * edges[-1]) ** 2))
     x0 = np.clip(np.log(v0), log_bounds[0] + 1e-9, log_bounds[1] - 1e-9)
 
-    last: dict[bytes, tuple[NDArray, NDArray]] = {}  # the search asks for r, then J, at the same point
-
-    def residual_and_jacobian(log_v: NDArray) -> tuple[NDArray, NDArray]:
-        key = log_v.tobytes()
-        if key not in last:
-            last.clear()
-            last[key] = _projected_residual(edges, data, log_v)
-        return last[key]
-
-    search = least_squares(
-        lambda x: residual_and_jacobian(x)[0], x0, jac=lambda x: residual_and_jacobian(x)[1], bounds=log_bounds,
-        method="trf", ftol=1e-12, xtol=1e-12, gtol=1e-12,
-    )  # fmt: skip
-    variance = np.exp(np.sort(search.x))
+    variance = np.exp(np.sort(_search_log_variances(edges, data, x0, *log_bounds)))
     basis = gaussian_ring_fraction(edges, variance)
-    weights = _nnls_weights(basis, profile.ring_fraction_rgb)
+    weights = _nnls_weights(basis, profile.ring_fraction_rgb)[0]
     fit_error = _relative_error(profile.ring_fraction_rgb, basis @ weights)
     return GaussianFit(read_only_array(variance), read_only_array(weights), read_only_array(fit_error))
 
