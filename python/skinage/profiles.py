@@ -47,12 +47,14 @@ References
 from __future__ import annotations
 
 from dataclasses import dataclass, replace
+from functools import cache
 from typing import Callable, NamedTuple
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 from scipy.linalg.lapack import dgeqrf
 from scipy.optimize import minimize_scalar, nnls
+from threadpoolctl import ThreadpoolController
 
 from skinage.colour import srgb_weights
 from skinage.errors import SkinageValueError
@@ -437,6 +439,12 @@ _SWITCH_TO_NEWTON = 1e-4
 _MAX_STEPS = 600
 
 
+@cache
+def _blas_threads() -> ThreadpoolController:
+    """The loaded BLAS libraries' thread controls, found once (a few ms, so not at import)."""
+    return ThreadpoolController()
+
+
 def _search_log_variances(edges: NDArray, data: NDArray, x0: NDArray, lower: float, upper: float) -> NDArray:
     """
     Minimise :func:`_variable_projection`'s cost over log-variances in [lower, upper], from ``x0``.
@@ -534,7 +542,11 @@ def fit_six_gaussians(
     log_bounds = (np.log(0.1 * edges[1] ** 2), np.log((10.0 * edges[-1]) ** 2))
     x0 = np.clip(np.log(v0), log_bounds[0] + 1e-9, log_bounds[1] - 1e-9)
 
-    variance = np.exp(np.sort(_search_log_variances(edges, data, x0, *log_bounds)))
+    # One BLAS thread: the products here are at most 1000 x 21, too small to share, and on a loaded machine
+    # OpenBLAS's extra threads spin against the other work (bench/bench_fit.py --busy: ~1.7x slower).
+    with _blas_threads().limit(limits=1, user_api="blas"):
+        log_v = _search_log_variances(edges, data, x0, *log_bounds)
+    variance = np.exp(np.sort(log_v))
     basis = gaussian_ring_fraction(edges, variance)
     weights = _nnls_weights(basis, profile.ring_fraction_rgb)[0]
     fit_error = _relative_error(profile.ring_fraction_rgb, basis @ weights)
