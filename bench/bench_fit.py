@@ -11,7 +11,8 @@ Profiles: Monte Carlo profiles of skin types I, III and VI at ages 20, 50 and 80
 Prints, per profile, the best of ``--repeats`` wall-clock times of each (alternating, so both see the same
 load) and their objectives (the sum over channels of the squared relative errors ``fit_error``); the current
 fit must reach the baseline's objective to 1 part in 1e6. Recorded: the mean and the largest of the
-per-profile best times, each beside the baseline's, and the worst objective ratio and fit-error difference.
+per-profile best times, each beside the baseline's, the worst objective ratio (minus 1) and fit-error
+difference, and the machine's load average before the timing.
 
 BLAS threads: ``--blas-threads N`` sets ``OPENBLAS_NUM_THREADS`` before numpy loads (default 1; ``default``
 leaves OpenBLAS its own choice), and ``--busy`` keeps one more process spinning beside the timing, as on a
@@ -83,6 +84,7 @@ def main() -> None:
                                                   photons=args.photons, wavelength_nm="400:700:20").rgb
         for t, age in SUBJECTS for n in LAYERS
     }  # fmt: skip
+    load = os.getloadavg()[0]  # other work on the machine, before the timing
     busy = subprocess.Popen([sys.executable, "-c", "while True: pass"]) if args.busy else None
     try:
         rows = []
@@ -116,7 +118,7 @@ def main() -> None:
                old_s.mean() * 1e3, higher_is_better=False),
         Figure("six-Gaussian fit, slowest profile's best", new_s.max() * 1e3, "ms", baseline, old_s.max() * 1e3,
                higher_is_better=False),
-        Figure("objective, current / baseline, worst profile", worst, "1"),
+        Figure("objective, current / baseline - 1, worst profile", worst - 1.0, "1"),
         Figure("fit error, largest relative difference", error_diff.max(), "1"),
     ]
     if not args.no_record:
@@ -125,6 +127,7 @@ def main() -> None:
             f"per wavelength, 400:700:20 nm; best of {args.repeats} per fit, wall clock, alternating",
             f"OPENBLAS_NUM_THREADS={os.environ.get('OPENBLAS_NUM_THREADS', 'unset')}"
             + ("; one more process spinning beside the timing" if busy is not None else ""),
+            f"load average (1 min) before the timing: {load:.1f}",
         ])
 
 
