@@ -389,7 +389,7 @@ def _variable_projection(edges: NDArray, data: NDArray, log_v: NDArray) -> _Proj
       A = R^-T diag(dB^T r_c) on P, and the Hessian's Schur term is 2 (Y + A)^T (Y + A).
 
     R is the triangular factor of B_P: T_B itself when every weight is positive, else the factor of T_B's
-    columns P. The inner products come from one product of the 1000 x 18 matrix [B dB d^2 B] with
+    columns P (B_P = Q_B T_B[:, P]). The inner products come from one product of the 1000 x 18 matrix [B dB d^2 B] with
     [B dB d^2 B D]; r_c enters them as B w_c - d_c (its norm from the QR, without cancellation).
     """
     n_g, n_c = log_v.size, data.shape[1]
@@ -404,23 +404,20 @@ def _variable_projection(edges: NDArray, data: NDArray, log_v: NDArray) -> _Proj
     b_d, dd, d_r, d2_r = gram[:n_g, n_g:2 * n_g], gram[n_g:2 * n_g, n_g:2 * n_g], gram[n_g:, :n_g], gram[n_g:, -n_c:]
     along_curv = d_r @ weights - d2_r  # [dB^T r_c; d^2 B^T r_c], (2 n_g, n_c)
     along, curvature = along_curv[:n_g], along_curv[n_g:]
-    full = [c for c in range(n_c) if np.all(weights[:, c] > 0.0)]
-    blocks = [(tri, np.arange(n_g), full)] if full else []
-    for c in range(n_c):
-        active = np.flatnonzero(weights[:, c] > 0.0)
-        if 0 < active.size < n_g:
-            blocks.append((np.linalg.qr(tri[:, active], mode="r"), active, [c]))
-    ys, as_ = [np.zeros((0, n_g))], [np.zeros((0, n_g))]
-    for r, active, chans in blocks:  # Y and A of each channel: one triangular solve per factor R
-        k, m = active.size, len(chans) * n_g
-        rhs = [b_d[active] * weights[None, :, c] for c in chans] + [np.diag(along[active, c]) for c in chans]
-        solved = np.linalg.solve(r.T, np.hstack(rhs))
-        for i in range(len(chans)):
-            ys.append(solved[:, i * n_g:(i + 1) * n_g])
-            a = np.zeros((k, n_g))
-            a[:, active] = solved[:, m + i * k:m + (i + 1) * k]
-            as_.append(a)
-    y, a = np.vstack(ys), np.vstack(as_)
+    # Y and A of every channel in one batched triangular solve: R_c is T_B when every weight is positive,
+    # else the factor of T_B's columns P in the P x P block and the identity elsewhere, with zero
+    # right-hand-side rows outside P (so those rows of Y and A are zero).
+    positive = weights > 0.0
+    r = np.repeat(tri[None], n_c, axis=0)
+    for c in np.flatnonzero(~positive.all(axis=0)):
+        active = np.flatnonzero(positive[:, c])
+        r[c] = np.eye(n_g)
+        if active.size:
+            r[c][np.ix_(active, active)] = np.linalg.qr(tri[:, active], mode="r")
+    rhs = np.concatenate([positive.T[:, :, None] * b_d[None] * weights.T[:, None, :],
+                          np.eye(n_g)[None] * (positive * along).T[:, None, :]], axis=2)  # fmt: skip
+    solved = np.linalg.solve(r.transpose(0, 2, 1), rhs)
+    y, a = solved[..., :n_g].reshape(-1, n_g), solved[..., n_g:].reshape(-1, n_g)
     moved = (weights @ weights.T) * dd  # sum_c w_c w_c^T * (dB^T dB)
     gauss_newton = moved - y.T @ y + a.T @ a
     hessian = moved + np.diag((weights * curvature).sum(axis=1)) - (y + a).T @ (y + a)
