@@ -45,6 +45,7 @@ from skinage import transport
 from skinage.biophysics import Overrides, baseline_for, biophysics
 from skinage.errors import SkinageValueError
 from skinage.optics import OpticalStack, optical_stack
+from skinage.profiles import one_blas_thread
 from skinage.subject import AGE_RANGE_YEARS, Subject
 
 __all__ = ["COLOUR_SD", "PARAMETERS", "FitModel", "FitResult", "Spectrum", "check_parameters", "fit_colour",
@@ -342,9 +343,10 @@ def _solve(model: FitModel, free: list[str], values: dict[str, float], residual_
         return residual_and_jac(unpack(x), True)[1] * scale[None, :]
 
     x0 = np.clip((np.array([values[n] for n in free]) - lo) / scale, 0.0, 1.0)
-    result = least_squares(residual, x0, jac=jacobian, bounds=(0.0, 1.0), method="trf", x_scale=1.0)
-    best = unpack(result.x)
-    r, j, se = residual_and_jac(best, True)
+    with one_blas_thread():  # products of (exits x layers) by one vector, repeated: threads only spin
+        result = least_squares(residual, x0, jac=jacobian, bounds=(0.0, 1.0), method="trf", x_scale=1.0)
+        best = unpack(result.x)
+        r, j, se = residual_and_jac(best, True)
     m, p = r.size, len(free)
     s2 = (noise_sd**2) if noise_sd is not None else (float(r @ r) / (m - p) if m > p else float("nan"))
     jtj = j.T @ j

@@ -73,6 +73,7 @@ __all__ = [
     "fit_burley",
     "PROFILE_FIT_METHODS",
     "fit_profile",
+    "one_blas_thread",
 ]
 
 CHANNELS = ("r", "g", "b")
@@ -442,6 +443,14 @@ def _blas_threads() -> ThreadpoolController:
     return ThreadpoolController()
 
 
+def one_blas_thread():
+    """
+    A context in which the loaded BLAS libraries use one thread: for loops of small products, where
+    OpenBLAS's extra threads only spin against other work (bench/bench_fit.py --busy: ~1.7x slower).
+    """
+    return _blas_threads().limit(limits=1, user_api="blas")
+
+
 def _search_log_variances(edges: NDArray, data: NDArray, x0: NDArray, lower: float, upper: float) -> NDArray:
     """
     Minimise :func:`_variable_projection`'s cost over log-variances in [lower, upper], from ``x0``.
@@ -539,9 +548,7 @@ def fit_six_gaussians(
     log_bounds = (np.log(0.1 * edges[1] ** 2), np.log((10.0 * edges[-1]) ** 2))
     x0 = np.clip(np.log(v0), log_bounds[0] + 1e-9, log_bounds[1] - 1e-9)
 
-    # One BLAS thread: the products here are at most 1000 x 21, too small to share, and on a loaded machine
-    # OpenBLAS's extra threads spin against the other work (bench/bench_fit.py --busy: ~1.7x slower).
-    with _blas_threads().limit(limits=1, user_api="blas"):
+    with one_blas_thread():  # the products here are at most 1000 x 21, too small to share
         log_v = _search_log_variances(edges, data, x0, *log_bounds)
     variance = np.exp(np.sort(log_v))
     basis = gaussian_ring_fraction(edges, variance)
