@@ -52,6 +52,7 @@ from skinage.colour import linear_srgb_to_hex
 from skinage.database.cells import Cell, derived_seed
 from skinage.optics import OpticalStack, optical_stack
 from skinage.pipeline import colour_and_fits, dej_corrugation, tally_grid, transport_stack
+from skinage.profiles import one_blas_thread
 
 __all__ = ["BAND_EDGES_MM", "Group", "Settings", "cell_optics", "compute_group", "exit_tallies", "plan", "scattering_key"]
 
@@ -184,6 +185,11 @@ def compute_group(group: Group, settings: Settings) -> list[dict[str, object]]:
     ``settings.reweight`` False, each cell run directly. A pure function of its arguments: the same
     group and settings give the same bits on any worker (module notes).
     """
+    with one_blas_thread():  # many small products (exits x layers): extra BLAS threads only spin
+        return _compute_group(group, settings)
+
+
+def _compute_group(group: Group, settings: Settings) -> list[dict[str, object]]:
     bios = [biophysics(cell.subject, None, settings.n_layers) for cell in group.cells]
     optics = [optical_stack(bio, np.asarray(settings.wavelength_nm)) for bio in bios]
     grid = tally_grid(optics[0], settings.radius_max_mm)

@@ -191,13 +191,28 @@ def complete_mask(group) -> np.ndarray:
 
 
 def write_cell(group, index: tuple[int, ...], values: dict[str, object]) -> None:
-    """One cell's variables at ``index`` along the cell axes, every chunk whole, ``complete`` last."""
-    for name, (dims, _units, _meaning, dtype) in VARIABLES.items():
+    """
+    One cell's variables at ``index`` along the cell axes, every chunk whole, ``complete`` last. The
+    chunks other than ``complete`` are written concurrently (zarr's asynchronous arrays), then the flag.
+    """
+    import asyncio
+
+    from zarr.core.sync import sync
+
+    writes = []
+    for name, (_dims, _units, _meaning, dtype) in VARIABLES.items():
         if name == "complete":
             continue
         value = np.asarray(values[name], dtype=object if dtype == "str" else dtype)
         array = group[name]
         if value.shape != array.shape[len(AXES) :]:
             raise ValueError(f"{name}: shape {value.shape}, the store holds {array.shape[len(AXES):]}")
-        array[index] = value
-    group["complete"][index] = True
+        writes.append(array._async_array.setitem(index, value))
+
+    flag = group["complete"]._async_array
+
+    async def chunks_then_flag() -> None:
+        await asyncio.gather(*writes)
+        await flag.setitem(index, True)
+
+    sync(chunks_then_flag())
