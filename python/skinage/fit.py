@@ -280,6 +280,7 @@ class FitResult:
     fitted: NDArray
     kind: str
     notes: tuple[str, ...] = ()
+    measured_sd: NDArray | None = None
 
     def to_dict(self) -> dict:
         return {
@@ -292,6 +293,7 @@ class FitResult:
             "undetermined": list(self.undetermined),
             "wavelength_nm": self.wavelength_nm.tolist(),
             "measured": self.measured.tolist(),
+            "measured_sd": None if self.measured_sd is None else self.measured_sd.tolist(),
             "fitted": self.fitted.tolist(),
             "residual": (self.fitted - self.measured).tolist(),
             "notes": list(self.notes),
@@ -397,7 +399,7 @@ def fit_spectrum(model: FitModel, spectrum: Spectrum, free: list[str], fixed: di
 
     best, stderr, correlation, undetermined, r = _solve(model, list(free), values, residual_and_jac, None)
     return FitResult(best, tuple(free), stderr, correlation, tuple(undetermined), wl[inside], measured,
-                     measured + r, "spectrum")
+                     measured + r, "spectrum", measured_sd=None if spectrum.sd is None else measured_sd)
 
 
 def _xyz_to_lab(xyz: NDArray) -> NDArray:

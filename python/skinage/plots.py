@@ -275,7 +275,8 @@ def fit_figure(result, path: str | Path) -> Path:
         f"{name} {result.values[name]:.4g}" + ("" if result.stderr.get(name) is None else f" ± {result.stderr[name]:.2g}")
         for name in result.free
     )
-    top.plot(result.wavelength_nm, result.measured, "o", ms=3, color="black", label="measured")
+    top.errorbar(result.wavelength_nm, result.measured, yerr=result.measured_sd, fmt="o", ms=3, color="black",
+                 elinewidth=0.8, label="measured" + ("" if result.measured_sd is None else " ± SD"))
     top.plot(result.wavelength_nm, result.fitted, "-", color="tab:red", label=f"model: {label}")
     top.set_ylabel("reflectance")
     top.legend(fontsize=8)
