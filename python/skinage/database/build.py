@@ -13,13 +13,27 @@ writes never race and two builds never interleave. A group is a pure function of
 settings (:func:`skinage.database.compute.compute_group`), so a group recomputed after a crash, a
 killed worker or a resumed build gives the same bits; only cells not yet complete are written, so
 nothing finished is ever rewritten.
+
+Atomic creation: a new store is written under a temporary sibling name (``.NAME.HOST-PID.creating``),
+its lock taken, and renamed into place once its metadata is whole; so the path holds either nothing
+or a whole store, whatever moment a build was killed at, and the build that created it holds its lock
+from the start. Temporaries left by a killed creation are removed by the next build of that path.
+
+On Dask, the workers only compute: they return each group's arrays to this process, which writes
+them; so workers need the same skinage installed, not access to the store. A worker lost mid-task is
+replaced by the scheduler running the group again elsewhere (same bits: the group is pure).
 """
 
 from __future__ import annotations
 
 import contextlib
+import errno
 import fcntl
 import os
+import shutil
+import signal
+import socket
+import threading
 import time
 from collections.abc import Callable, Iterator
 from dataclasses import dataclass, replace
@@ -36,6 +50,7 @@ __all__ = ["BuildPlan", "build", "dry_run", "estimate_seconds", "info", "verify"
 
 LOCK_NAME = ".skinage-build.lock"
 SCHEDULER_TIMEOUT_S = 5.0
+CLOSE_TIMEOUT_S = 5.0
 
 ProgressCallback = Callable[[int, int], None]
 """``on_progress(cells_done, cells_to_do)``, called after each cell is written."""
@@ -78,27 +93,114 @@ def _plan(axes: Axes, settings: Settings, done: np.ndarray | None) -> BuildPlan:
 def _existing(path: Path) -> bool:
     """True for a store to continue; False for a path to create; refuses a file or a foreign folder."""
     if not path.exists():
+        if path.is_symlink():
+            raise SkinageValueError("--out", str(path), "a folder for the Zarr store (this path is a broken link)")
         return False
     if not path.is_dir():
         raise SkinageValueError("--out", str(path), "a folder for the Zarr store (this path is a file)")
     if not any(path.iterdir()):
         return False
-    store.read_attrs(path)  # refuses a folder that is not a skinage database
+    try:
+        store.read_attrs(path)  # refuses a folder that is not a skinage database
+    except SkinageValueError as err:
+        if err.accepted.startswith("a skinage database"):
+            raise SkinageValueError("--out", err.value, "a new path, an empty folder or " + err.accepted) from None
+        raise SkinageValueError("--out", err.value, err.accepted) from None
     return True
 
 
-@contextlib.contextmanager
-def _locked(path: Path) -> Iterator[None]:
-    """An exclusive lock on the store for the build's lifetime (released by the OS if the process dies)."""
+def _lock(path: Path, *, wait: bool = False) -> int:
+    """An open descriptor holding the exclusive lock of the store at ``path`` (released by the OS if the process dies)."""
     fd = os.open(path / LOCK_NAME, os.O_RDWR | os.O_CREAT, 0o644)
     try:
-        try:
-            fcntl.flock(fd, fcntl.LOCK_EX | fcntl.LOCK_NB)
-        except BlockingIOError:
-            raise SkinageValueError("--out", str(path), "a store no other build is writing (one is running)") from None
+        fcntl.flock(fd, fcntl.LOCK_EX if wait else fcntl.LOCK_EX | fcntl.LOCK_NB)
+    except BlockingIOError:
+        os.close(fd)
+        raise SkinageValueError("--out", str(path), "a store no other build is writing (one is running)") from None
+    except BaseException:
+        os.close(fd)
+        raise
+    return fd
+
+
+@contextlib.contextmanager
+def _locked(path: Path, fd: int | None = None) -> Iterator[None]:
+    """The exclusive lock on the store for the build's lifetime; ``fd``: a lock already held (a new store)."""
+    if fd is None:
+        fd = _lock(path)
+    try:
         yield
     finally:
         os.close(fd)
+
+
+def _creating_prefix(path: Path) -> str:
+    return f".{path.name}."
+
+
+def _remove_stale_creations(path: Path) -> None:
+    """Temporaries of store creations that were killed before their rename (none of a live build)."""
+    host = socket.gethostname()
+    for tmp in path.parent.glob(_creating_prefix(path) + "*.creating"):
+        if not tmp.is_dir() or tmp.is_symlink():
+            continue
+        if (tmp / LOCK_NAME).exists():
+            try:
+                fd = _lock(tmp)
+            except (SkinageValueError, OSError):
+                continue  # a build is creating it now
+            try:
+                shutil.rmtree(tmp, ignore_errors=True)
+            finally:
+                os.close(fd)
+            continue
+        # Killed while xarray wrote the metadata (its lock not yet taken): the creator's pid tells.
+        owner = tmp.name[len(_creating_prefix(path)) : -len(".creating")]
+        owner_host, _, pid = owner.rpartition("-")
+        if owner_host == host and pid.isdigit() and not _alive(int(pid)) or time.time() - tmp.stat().st_mtime > 3600:
+            shutil.rmtree(tmp, ignore_errors=True)
+
+
+def _alive(pid: int) -> bool:
+    try:
+        os.kill(pid, 0)
+    except ProcessLookupError:
+        return False
+    except PermissionError:
+        return True
+    return True
+
+
+def _create(path: Path, axes: Axes, settings: Settings) -> int | None:
+    """
+    A new store at ``path``, written under a temporary sibling and renamed into place whole; returns
+    the descriptor holding its lock, or None when another build created the path first.
+    """
+    from skinage.database.compute import _optics
+    from skinage.pipeline import N_RINGS
+
+    _remove_stale_creations(path)
+    names = tuple(layer.name for layer in _optics(axes.cells()[0], settings).layers)
+    tmp = path.parent / f"{_creating_prefix(path)}{socket.gethostname()}-{os.getpid()}.creating"
+    shutil.rmtree(tmp, ignore_errors=True)  # this process's own, from an earlier attempt
+    fd = None
+    try:
+        store.create(tmp, axes, settings, names, N_RINGS)
+        fd = _lock(tmp)
+        try:
+            os.rename(tmp, path)  # atomic; replaces an empty folder, never a non-empty one
+        except OSError as err:
+            if err.errno not in (errno.ENOTEMPTY, errno.EEXIST):
+                raise
+            shutil.rmtree(tmp, ignore_errors=True)
+            os.close(fd)
+            return None  # another build created it first: continue it (under its lock)
+        return fd
+    except BaseException:
+        shutil.rmtree(tmp, ignore_errors=True)
+        if fd is not None:
+            os.close(fd)
+        raise
 
 
 def _remove_partials(path: Path) -> None:
@@ -156,24 +258,21 @@ def build(
     """
     path = Path(path)
     _check_settings(settings)
-    if workers is not None and scheduler is not None:
-        raise SkinageValueError("--workers", workers, "not together with --scheduler (choose one)")
-    if workers is not None and not (isinstance(workers, int) and 1 <= workers <= 1024):
-        raise SkinageValueError("--workers", workers, "a whole number in [1, 1024]")
-    if not _existing(path):
-        first = axes.cells()[0]
-        from skinage.database.compute import _optics
-        from skinage.pipeline import N_RINGS
-
-        names = tuple(layer.name for layer in _optics(first, settings).layers)
-        store.create(path, axes, settings, names, N_RINGS)
-    with _locked(path):
+    _check_cluster(workers, scheduler)
+    if _existing(path):
+        store.open_for_build(path, axes, settings)  # refuses another build before a cluster is started
+    with contextlib.ExitStack() as stack:
+        client = None
+        if workers is not None or scheduler is not None:
+            client = stack.enter_context(_client(workers, scheduler))
+        fd = None if _existing(path) else _create(path, axes, settings)
+        stack.enter_context(_locked(path, fd))
         group = store.open_for_build(path, axes, settings)
         _remove_partials(path)
-        the_plan = _plan(axes, settings, store.complete_mask(group))
+        done_mask = store.complete_mask(group)
+        the_plan = _plan(axes, settings, done_mask)
         to_do = the_plan.cells - the_plan.complete
         done = [0]
-        done_mask = store.complete_mask(group)
 
         def write(g: Group, values: list[dict]) -> None:
             for cell, cell_values in zip(g.cells, values):
@@ -186,50 +285,138 @@ def build(
                 if on_progress is not None:
                     on_progress(done[0], to_do)
 
-        if workers is None and scheduler is None:
+        if client is None:
             for g in the_plan.work:
                 write(g, compute_group(g, settings))
         else:
-            _on_dask(the_plan.work, settings, workers, scheduler, write)
+            if workers is not None and settings.threads is None:  # the local cores shared among the workers
+                settings = replace(settings, threads=max(1, _cores() // workers))
+            _on_dask(client, the_plan.work, settings, write)
     return the_plan
 
 
-def _client(workers: int | None, scheduler: str | None):
-    """A Dask client: on a new local cluster of ``workers`` processes, or on the cluster at ``scheduler``."""
+def _check_cluster(workers: int | None, scheduler: str | None) -> None:
+    """``workers`` and ``scheduler``: at most one, each well formed (the address is parsed, not yet reached)."""
+    if workers is not None and scheduler is not None:
+        raise SkinageValueError("--workers", workers, "not together with --scheduler (choose one)")
+    if workers is not None and (isinstance(workers, bool) or not isinstance(workers, int) or not 1 <= workers <= 1024):
+        raise SkinageValueError("--workers", workers, "a whole number in [1, 1024]")
+    if scheduler is not None:
+        _scheduler_host_port(scheduler)
+
+
+def _scheduler_host_port(scheduler: object) -> tuple[str, int] | None:
+    """``(host, port)`` of a ``tcp://HOST:PORT`` address (None for another scheme distributed knows); refuses a malformed one."""
+    from distributed.comm import parse_address, parse_host_port
+    from distributed.comm.registry import backends
+
+    accepted = "the address of a running Dask scheduler, tcp://HOST:PORT"
+    if not isinstance(scheduler, str) or "://" not in scheduler:
+        raise SkinageValueError("--scheduler", scheduler, accepted)
+    try:
+        scheme, location = parse_address(scheduler, strict=True)
+        if scheme not in backends:
+            raise ValueError(scheme)
+        if scheme != "tcp":
+            return None
+        host, port = parse_host_port(location)
+    except (ValueError, TypeError):
+        raise SkinageValueError("--scheduler", scheduler, accepted) from None
+    if not host or port is None or not 1 <= int(port) <= 65535:
+        raise SkinageValueError("--scheduler", scheduler, accepted)
+    return host, int(port)
+
+
+def _cores() -> int:
+    try:
+        return len(os.sched_getaffinity(0))
+    except AttributeError:  # not on Linux
+        return os.cpu_count() or 1
+
+
+def _quiet_distributed() -> None:
+    """distributed's logs (start, stop, lost connections) off the user's terminal: the build reports itself."""
     import logging
 
+    for name in ("distributed", "tornado", "asyncio", "bokeh"):
+        logging.getLogger(name).setLevel(logging.CRITICAL)
+
+
+@contextlib.contextmanager
+def _client(workers: int | None, scheduler: str | None):
+    """A Dask client: on a new local cluster of ``workers`` processes, or on the cluster at ``scheduler``; closed on exit."""
+    import logging
+    import warnings
+
+    import dask
     from distributed import Client, LocalCluster
 
-    logging.getLogger("distributed").setLevel(logging.ERROR)
-    if scheduler is not None:
-        try:
-            return Client(scheduler, timeout=SCHEDULER_TIMEOUT_S), None
-        except (OSError, TimeoutError, ValueError, TypeError):
-            raise SkinageValueError(
+    _quiet_distributed()
+    with contextlib.ExitStack() as stack:
+        stack.enter_context(warnings.catch_warnings())
+        warnings.filterwarnings("ignore", module="distributed")  # closing warns of lost connections, by design here
+        stack.enter_context(dask.config.set({"distributed.admin.tick.limit": "1h"}))
+        if scheduler is not None:
+            address = _scheduler_host_port(scheduler)
+            no_answer = SkinageValueError(
                 "--scheduler", scheduler,
                 f"the address of a running Dask scheduler, tcp://HOST:PORT (none answered within {SCHEDULER_TIMEOUT_S:g} s)",
-            ) from None  # fmt: skip
-    cluster = LocalCluster(
-        n_workers=workers, threads_per_worker=1, processes=True, dashboard_address=None, silence_logs=logging.ERROR
-    )
-    return Client(cluster), cluster
+            )  # fmt: skip
+            if address is not None:  # a quick probe: a failed Client would linger until the interpreter exits
+                try:
+                    socket.create_connection(address, timeout=SCHEDULER_TIMEOUT_S).close()
+                except OSError:
+                    raise no_answer from None
+            try:
+                client = Client(scheduler, timeout=SCHEDULER_TIMEOUT_S)
+            except (OSError, TimeoutError, ValueError, TypeError):
+                raise no_answer from None
+            stack.callback(_close, client)
+        else:
+            # Ctrl-C at a terminal signals the whole process group: the workers leave it to this process,
+            # which closes them (else each prints its own KeyboardInterrupt). A child started while SIGINT
+            # is ignored keeps ignoring it, so it is ignored while they start (a Ctrl-C in those seconds is lost).
+            in_main = threading.current_thread() is threading.main_thread()
+            previous = signal.signal(signal.SIGINT, signal.SIG_IGN) if in_main else None
+            try:
+                cluster = LocalCluster(
+                    n_workers=workers, threads_per_worker=1, processes=True, dashboard_address=None,
+                    silence_logs=logging.CRITICAL, scheduler_port=0,
+                )  # fmt: skip
+            finally:
+                if in_main:
+                    signal.signal(signal.SIGINT, previous)
+            stack.callback(_close, cluster)
+            client = Client(cluster)
+            stack.callback(_close, client)
+        yield client
 
 
-def _on_dask(work, settings: Settings, workers, scheduler, write) -> None:
+def _close(thing) -> None:
+    """Close a client or cluster, bounded in time, whatever state it is in (an interrupt included)."""
+    with contextlib.suppress(Exception):
+        thing.close(timeout=CLOSE_TIMEOUT_S)
+
+
+def _compute_on_worker(group: Group, settings: Settings) -> list[dict]:
+    """:func:`compute_group` on a Dask worker: with ``threads`` unset, the worker's cores shared among its task threads."""
+    if settings.threads is None:
+        from distributed import get_worker
+
+        settings = replace(settings, threads=max(1, _cores() // max(1, get_worker().state.nthreads)))
+    return compute_group(group, settings)
+
+
+def _on_dask(client, work, settings: Settings, write) -> None:
     """The groups as Dask tasks; results are written here, in the order they finish."""
     from distributed import as_completed
 
-    client, cluster = _client(workers, scheduler)
+    futures = {client.submit(_compute_on_worker, g, settings, pure=False): g for g in work}
     try:
-        if workers is not None:  # the local cores shared among the workers
-            settings = replace(settings, threads=max(1, (os.cpu_count() or 1) // workers))
-        futures = {client.submit(compute_group, g, settings, pure=False): g for g in work}
         for future in as_completed(futures):
             write(futures[future], future.result())
     finally:
-        client.close()
-        if cluster is not None:
-            cluster.close()
+        client.cancel(list(futures), force=True)
 
 
 def verify(path: str | Path) -> list[str]:

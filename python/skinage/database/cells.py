@@ -99,25 +99,35 @@ _ROMAN = {t: i for i, t in enumerate(SKIN_TYPES)}
 
 
 def _numbers(flag: str, text: str, lo: float, hi: float) -> tuple[float, ...]:
-    """``A,B,C`` or ``START:STOP:STEP`` (inclusive) as floats; range checks are the model's."""
+    """``A,B,C`` or ``START:STOP:STEP`` (inclusive) as floats within [lo, hi]; refused with the text as typed."""
+    form = "START:STOP:STEP (STOP included, STEP > 0) or A,B,C"
     try:
         if ":" in text:
             start, stop, step = (float(p) for p in text.split(":"))
-            if not step > 0 or stop < start:
-                raise ValueError
-            n = int(round((stop - start) / step))
-            if abs(start + n * step - stop) > 1e-9 * max(1.0, abs(stop)) or n > 10_000:
-                raise ValueError
-            values = tuple(round(start + k * step, 10) for k in range(n + 1))
         else:
             values = tuple(float(p) for p in text.split(","))
-        if not all(lo <= v <= hi for v in values):  # NaN fails too
-            raise ValueError
-        return values
     except ValueError:
-        raise SkinageValueError(
-            flag, text, f"START:STOP:STEP with STOP reached from START by STEP > 0, or A,B,C, within [{lo:g}, {hi:g}]"
-        ) from None
+        raise SkinageValueError(flag, text, f"{form}, numbers within [{lo:g}, {hi:g}]") from None
+    if ":" in text:
+        if not (step > 0 and start <= stop):  # NaN fails too
+            raise SkinageValueError(flag, text, f"{form} with START <= STOP, within [{lo:g}, {hi:g}]")
+        n = int(round((stop - start) / step)) if (stop - start) / step < 1e6 else 10**6
+        if abs(start + n * step - stop) > 1e-9 * max(1.0, abs(stop)):
+            raise SkinageValueError(flag, text, f"{form} with STOP reached from START in whole STEPs")
+        if n >= 10_000:
+            raise SkinageValueError(flag, text, f"{form}, at most 10000 values")
+        values = tuple(round(start + k * step, 10) for k in range(n + 1))
+    if not all(lo <= v <= hi for v in values):  # NaN fails too
+        raise SkinageValueError(flag, text, f"values within [{lo:g}, {hi:g}]")
+    _distinct(flag, text, values)
+    if list(values) != sorted(values):
+        raise SkinageValueError(flag, text, "increasing values (interpolation needs them sorted)")
+    return values
+
+
+def _distinct(flag: str, text: str, values) -> None:
+    if len(set(values)) != len(values):
+        raise SkinageValueError(flag, text, "distinct values (each at most once)")
 
 
 def parse_axis(name: str, text: str) -> tuple:
@@ -141,11 +151,13 @@ def parse_axis(name: str, text: str) -> tuple:
                 out.append(part)
             else:
                 raise SkinageValueError(flag, text, "Fitzpatrick types I-VI as a range (I-VI) or a list (I,III,V)")
+        _distinct(flag, text, out)
         return tuple(out)
     choices = SEXES if name == "sex" else SITES
     for part in parts:
         if part not in choices:
             raise SkinageValueError(flag, text, "a comma list of " + ", ".join(choices))
+    _distinct(flag, text, parts)
     return tuple(parts)
 
 
