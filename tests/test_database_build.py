@@ -146,72 +146,64 @@ def reference(tmp_path_factory) -> Path:
     return out
 
 
-def test_sigkill_at_any_moment_then_resume_gives_the_same_store(reference, tmp_path, capsys):
-    # Killed early (importing), while creating the store, after the first cell and mid-way; after each kill
-    # verify sees only absent cells and every complete cell equals the reference's; the build resumed to the
-    # end equals the uninterrupted one bit for bit, and no temporary (store or chunk) is left.
+def test_killed_or_interrupted_at_any_moment_the_resumed_build_gives_the_same_store(reference, tmp_path, capsys):
+    # One store, one command run again and again: SIGKILLed early (importing), while creating the store, and
+    # after its first cell; then SIGTERM and Ctrl-C (SIGINT) after a further cell each (exit 143 / 130, one
+    # line). After each, verify sees only absent cells (never a torn one) and every complete cell equals the
+    # reference's; the run to the end equals the uninterrupted build bit for bit and leaves no temporary
+    # (chunk or store); a handled signal keeps every cell written before it.
     out = tmp_path / "db.zarr"
     creating = lambda: any(p.name.startswith(".db.zarr.") for p in tmp_path.iterdir())  # noqa: E731
     moments = [
-        ("early", None),
-        ("creating the store", creating),
-        ("first cell", lambda: _complete(out) >= 1),
-        ("mid-way", lambda: _complete(out) >= N_CELLS // 2),
+        ("early", signal.SIGKILL, None),
+        ("creating the store", signal.SIGKILL, creating),
+        ("first cell", signal.SIGKILL, "a new cell"),
+        ("a further cell", signal.SIGTERM, "a new cell"),
+        ("a further cell", signal.SIGINT, "a new cell"),
     ]
-    killed_at = []
-    for name, moment in moments:
-        proc = _start(_build_command(out), stdout=subprocess.DEVNULL, stderr=subprocess.PIPE)
+    stopped = []
+    for name, signum, moment in moments:
+        before = _complete(out)
+        if moment == "a new cell":
+            moment = lambda: _complete(out) > before  # noqa: E731
+        proc = _start(_build_command(out), stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
         try:
             if moment is None:
                 time.sleep(0.5)
-            elif not _wait_for(moment, proc, poll_s=0.002 if name == "creating the store" else 0.05):
-                continue  # it finished first (a fast machine): nothing to kill at this moment
-            os.killpg(proc.pid, signal.SIGKILL)
-            assert proc.wait(timeout=30) == -signal.SIGKILL
-            killed_at.append((name, _complete(out)))
+            elif not _wait_for(moment, proc, poll_s=0.002 if name == "creating the store" else 0.01):
+                continue  # it finished first (a fast machine): nothing to stop at this moment
+            if proc.poll() is not None:
+                continue
+            written = _complete(out)
+            (os.killpg if signum == signal.SIGKILL else os.kill)(proc.pid, signum)
+            stdout, stderr = proc.communicate(timeout=30)
         finally:
             _kill_group(proc)
-            proc.stderr.close()
+        if signum == signal.SIGKILL:
+            assert proc.returncode == -signal.SIGKILL
+        else:
+            assert proc.returncode == 128 + signum, stderr
+            assert stderr.splitlines() == ["terminated" if signum == signal.SIGTERM else "interrupted"], stderr
+            assert stdout == ""
+        stopped.append((name, signum.name, _complete(out)))
         if not out.exists():
             assert name in ("early", "creating the store"), name  # the store appears whole or not at all
             continue
+        assert _complete(out) >= written
         code, lines = _verify_lines(out, capsys)
         assert code in (0, 1) and all(line.endswith(": absent") for line in lines), lines
         assert len(lines) == N_CELLS - _complete(out)
         _assert_same(out, reference, only_complete=True)
-        if name == "first cell":  # a chunk half-written under zarr's temporary name, as a kill leaves one
-            chunk_dir = next(p.parent for p in (out / "reflectance_diffuse").rglob("*") if p.is_file() and p.name != "zarr.json")
-            (chunk_dir / "0.1f2e3d4c.partial").write_bytes(b"torn")
-    assert [n for n, _ in killed_at][:1] == ["early"] and len(killed_at) >= 3, killed_at
+        if name == "first cell":  # a chunk half-written under zarr's temporary name, as a kill can leave one
+            chunk = next(p for p in (out / "reflectance_diffuse").rglob("*") if p.is_file() and p.name != "zarr.json")
+            chunk.with_name(chunk.name + ".1f2e3d4c.partial").write_bytes(b"torn")
+    assert [n for n, *_ in stopped][:1] == ["early"] and len(stopped) >= 4, stopped
     result = subprocess.run(_build_command(out), env=ENV, capture_output=True, text=True, timeout=BUILD_TIMEOUT_S)
-    assert result.returncode == 0, result.stderr
+    assert result.returncode == 0 and result.stderr == "", result.stderr
     _assert_same(out, reference)
     assert list(out.rglob("*.partial")) == []
     assert sorted(p.name for p in tmp_path.iterdir()) == ["db.zarr"]  # no creation temporary either
     assert _verify_lines(out, capsys) == (0, [])
-
-
-def test_sigterm_and_ctrl_c_keep_the_cells_written_and_the_next_build_continues(reference, tmp_path):
-    out = tmp_path / "db.zarr"
-    for signum, code, line in ((signal.SIGTERM, 143, "terminated"), (signal.SIGINT, 130, "interrupted")):
-        before = _complete(out)
-        proc = _start(_build_command(out), stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
-        try:
-            assert _wait_for(lambda: _complete(out) > before, proc)
-            if proc.poll() is not None:
-                pytest.skip("the build finished before it could be signalled")
-            written = _complete(out)
-            proc.send_signal(signum)
-            stdout, stderr = proc.communicate(timeout=30)
-        finally:
-            _kill_group(proc)
-        assert proc.returncode == code, stderr
-        assert stderr.splitlines() == [line] and stdout == ""
-        assert written <= _complete(out) < N_CELLS
-        _assert_same(out, reference, only_complete=True)
-    result = subprocess.run(_build_command(out), env=ENV, capture_output=True, text=True, timeout=BUILD_TIMEOUT_S)
-    assert result.returncode == 0 and result.stderr == "", result.stderr
-    _assert_same(out, reference)
 
 
 def test_local_cluster_ctrl_c_ends_quickly_and_a_resumed_build_equals_the_in_process_one(reference, tmp_path):
@@ -295,6 +287,20 @@ def test_scheduler_cluster_survives_a_killed_worker_and_equals_the_local_build(r
         assert stderr == "" and stdout == ""
         assert procs[2].poll() is None  # the other worker carried on
         _assert_same(out, reference)
+        # The scheduler lost mid-build: one line naming it, exit 1, the cells written kept.
+        out = tmp_path / "lost.zarr"
+        build = _start(_build_command(out, "--scheduler", address), stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+        procs.append(build)
+        assert _wait_for(lambda: _complete(out) >= 1, build)
+        os.killpg(procs[0].pid, signal.SIGKILL)
+        stdout, stderr = build.communicate(timeout=60)
+        assert build.returncode == 1, stderr
+        assert stderr.splitlines() == [
+            f"error: --scheduler='{address}': the connection to the Dask scheduler was lost; the cells written are "
+            "kept: run the same command to continue"
+        ]  # fmt: skip
+        assert _complete(out) >= 1
+        _assert_same(out, reference, only_complete=True)
     finally:
         for proc in reversed(procs):
             _kill_group(proc)

@@ -87,8 +87,13 @@ def build_command(
         for key, value in lines.items():
             typer.echo(f"{key}: {value}")
         return
-    with _progress(quiet) as on_progress:
-        plan = builder.build(path, axes, settings, workers=n_workers, scheduler=scheduler, on_progress=on_progress)
+    try:
+        with _progress(quiet) as on_progress:
+            plan = builder.build(path, axes, settings, workers=n_workers, scheduler=scheduler, on_progress=on_progress)
+    except builder.ClusterError as err:
+        where = f"--scheduler={scheduler!r}" if scheduler is not None else f"--workers={n_workers}"
+        typer.echo(f"error: {where}: {err}; the cells written are kept: run the same command to continue", err=True)
+        raise typer.Exit(1) from None
     if not quiet:
         typer.echo(f"{plan.cells - plan.complete} cells computed, {plan.complete} already complete, "
                    f"{plan.groups_to_run} of {plan.groups} scattering groups run -> {path}")

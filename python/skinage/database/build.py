@@ -46,7 +46,7 @@ from skinage.database.cells import AXES, Axes, Cell
 from skinage.database.compute import Group, Settings, compute_group, plan
 from skinage.errors import SkinageValueError
 
-__all__ = ["BuildPlan", "build", "dry_run", "estimate_seconds", "info", "verify"]
+__all__ = ["BuildPlan", "ClusterError", "build", "dry_run", "estimate_seconds", "info", "verify"]
 
 LOCK_NAME = ".skinage-build.lock"
 SCHEDULER_TIMEOUT_S = 5.0
@@ -54,6 +54,11 @@ CLOSE_TIMEOUT_S = 5.0
 
 ProgressCallback = Callable[[int, int], None]
 """``on_progress(cells_done, cells_to_do)``, called after each cell is written."""
+
+
+class ClusterError(RuntimeError):
+    """The Dask cluster stopped during a build (scheduler lost, a group killed its workers): the cells written
+    so far are kept; building again continues from them."""
 
 
 @dataclass(frozen=True)
@@ -253,6 +258,8 @@ def build(
     SkinageValueError
         For a path that is a file or another store, a store of another build, a scheduler that does not
         answer, or bad settings; nothing in an existing store is changed.
+    ClusterError
+        The Dask cluster stopped mid-build: the cells written so far stay; building again continues.
     KeyboardInterrupt
         Interrupted: the cells written so far stay; building again continues from them.
     """
@@ -338,8 +345,10 @@ def _quiet_distributed() -> None:
     """distributed's logs (start, stop, lost connections) off the user's terminal: the build reports itself."""
     import logging
 
-    for name in ("distributed", "tornado", "asyncio", "bokeh"):
-        logging.getLogger(name).setLevel(logging.CRITICAL)
+    prefixes = ("distributed", "tornado", "asyncio", "bokeh")
+    for name in [*prefixes, *logging.root.manager.loggerDict]:  # distributed's config sets its loggers' levels
+        if name.startswith(prefixes):
+            logging.getLogger(name).setLevel(logging.CRITICAL)
 
 
 @contextlib.contextmanager
@@ -412,11 +421,27 @@ def _on_dask(client, work, settings: Settings, write) -> None:
     from distributed import as_completed
 
     futures = {client.submit(_compute_on_worker, g, settings, pure=False): g for g in work}
-    try:
-        for future in as_completed(futures):
-            write(futures[future], future.result())
-    finally:
-        client.cancel(list(futures), force=True)
+    for future in as_completed(futures):  # closing the client (on any exit) releases what is left
+        try:
+            values = future.result()
+        except _cluster_failures() as err:
+            from distributed.scheduler import KilledWorker
+
+            if isinstance(err, KilledWorker):
+                raise ClusterError("a scattering group's task ended every worker that ran it (KilledWorker)") from err
+            raise ClusterError("the connection to the Dask scheduler was lost") from err
+        write(futures[future], values)
+
+
+def _cluster_failures() -> tuple[type[BaseException], ...]:
+    """What a lost scheduler or too many lost workers raise from a future (a group's own error is not one)."""
+    import asyncio
+    import concurrent.futures
+
+    from distributed.comm import CommClosedError
+    from distributed.scheduler import KilledWorker
+
+    return (KilledWorker, CommClosedError, asyncio.CancelledError, concurrent.futures.CancelledError)
 
 
 def verify(path: str | Path) -> list[str]:
