@@ -95,6 +95,14 @@ def _complete(out: Path) -> int:
         return 0
 
 
+def _complete_files(out: Path) -> int:
+    """The same count, cheaply, for polling: a set flag is a chunk file of ``complete`` (an unset one is not stored)."""
+    try:
+        return sum(len([f for f in files if not f.endswith(".partial")]) for _, _, files in os.walk(out / "complete" / "c"))
+    except OSError:
+        return 0
+
+
 def _wait_for(predicate, proc: subprocess.Popen, timeout_s: float = BUILD_TIMEOUT_S, poll_s: float = 0.05) -> bool:
     """Poll until ``predicate()``; False when the process ended first."""
     deadline = time.monotonic() + timeout_s
@@ -165,20 +173,21 @@ def test_killed_or_interrupted_at_any_moment_the_resumed_build_gives_the_same_st
     for name, signum, moment in moments:
         before = _complete(out)
         if moment == "a new cell":
-            moment = lambda: _complete(out) > before  # noqa: E731
+            moment = lambda: _complete_files(out) > before  # noqa: E731
         proc = _start(_build_command(out), stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
         try:
             if moment is None:
                 time.sleep(0.5)
             elif not _wait_for(moment, proc, poll_s=0.002 if name == "creating the store" else 0.01):
+                assert proc.wait(timeout=30) == 0, proc.stderr.read()
                 continue  # it finished first (a fast machine): nothing to stop at this moment
-            if proc.poll() is not None:
-                continue
-            written = _complete(out)
+            written = _complete_files(out)  # cells seen written when the signal is sent: all must stay
             (os.killpg if signum == signal.SIGKILL else os.kill)(proc.pid, signum)
             stdout, stderr = proc.communicate(timeout=30)
         finally:
             _kill_group(proc)
+        if proc.returncode == 0 and _complete(out) == N_CELLS:
+            break  # it finished just before the signal: nothing was stopped
         if signum == signal.SIGKILL:
             assert proc.returncode == -signal.SIGKILL
         else:

@@ -367,7 +367,7 @@ def run(
     corrugated instead of a planar junction) are correlated photon by photon. Ctrl-C (or any
     signal handler that raises) stops the run within a fraction of a second, dropping the batches
     in flight, and returns the batches that finished (``complete=False``, with a warning); with
-    none finished it raises KeyboardInterrupt.
+    none finished, or all of them (it came as the last batch ended), it raises KeyboardInterrupt.
 
     Parameters
     ----------
@@ -497,7 +497,7 @@ def _run_chunks(acc: Any, threads: int, progress: bool) -> None:
                 acc.run_batches(done, min(chunk, total - done))
                 bar.update(task, completed=acc.batches_done)
         except KeyboardInterrupt:
-            if acc.batches_done == 0:
+            if acc.batches_done in (0, total):  # nothing to keep, or the run ended as it came: never swallowed
                 raise
             warnings.warn(
                 f"interrupted: returning the {acc.batches_done} of {total} photon batches that finished",

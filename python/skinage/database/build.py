@@ -286,7 +286,8 @@ def build(
                 index = axes.index(cell)
                 if done_mask[index]:
                     continue  # complete already: never rewritten
-                store.write_cell(group, index, cell_values)
+                with _signals_held():
+                    store.write_cell(group, index, cell_values)
                 done_mask[index] = True
                 done[0] += 1
                 if on_progress is not None:
@@ -300,6 +301,32 @@ def build(
                 settings = replace(settings, threads=max(1, _cores() // workers))
             _on_dask(client, the_plan.work, settings, write)
     return the_plan
+
+
+@contextlib.contextmanager
+def _signals_held() -> Iterator[None]:
+    """
+    Ctrl-C and SIGTERM held while a cell is written and acted on after it: zarr writes on its own event
+    loop, and a write interrupted there leaves tasks pending that asyncio reports at exit. (A kill is
+    still safe: chunks are renamed into place and the flag is written last.) Only in the main thread,
+    and only for signals with a Python handler.
+    """
+    if threading.current_thread() is not threading.main_thread():
+        yield
+        return
+    held: list[int] = []
+    previous = {}
+    for signum in (signal.SIGINT, signal.SIGTERM):
+        handler = signal.getsignal(signum)
+        if callable(handler):
+            previous[signum] = signal.signal(signum, lambda n, _frame: held.append(n))
+    try:
+        yield
+    finally:
+        for signum, handler in previous.items():
+            signal.signal(signum, handler)
+        if held:
+            previous[held[0]](held[0], None)  # as if it came now: the CLI's handler raises KeyboardInterrupt
 
 
 def _check_cluster(workers: int | None, scheduler: str | None) -> None:
