@@ -220,6 +220,7 @@ def test_local_cluster_ctrl_c_ends_quickly_and_a_resumed_build_equals_the_in_pro
     # seconds with 130 and one line, leaving no worker process; the same command then completes the store on
     # two workers (both runs' cells computed by workers) and it equals the in-process build bit for bit.
     out = tmp_path / "db.zarr"
+    out.mkdir()  # an empty folder is a new store (created beside it and renamed onto it)
     proc = _start(_build_command(out, "--workers", "2"), stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
     try:
         assert _wait_for(lambda: _complete(out) >= 1, proc)
@@ -385,3 +386,18 @@ def test_out_that_is_not_a_store_is_refused(reference, tmp_path, capsys):
         err = capsys.readouterr().err
         assert err.startswith(f"error: --out='{out}") and accepted in err and len(err.splitlines()) == 1, err
         assert _tree_hash(tmp_path) == before
+
+
+def test_a_worker_running_another_skinage_is_refused():
+    # The client's version travels with every task: a worker of another version computes nothing.
+    import pickle
+
+    from skinage.database import build
+    from skinage.database.cells import Axes
+    from skinage.database.compute import Settings, plan
+
+    settings = Settings(wavelength_nm=(450.0, 550.0, 650.0), photons=2000)
+    group = plan(Axes(skin_type=("I",), age=(20.0,), xi=(0.0,)).cells(), settings)[0]
+    with pytest.raises(build._WorkerVersionError) as err:
+        build._compute_on_worker(group, settings, skinage.__version__ + ".other")
+    assert str(pickle.loads(pickle.dumps(err.value))) == skinage.__version__  # it travels back from a worker

@@ -434,8 +434,17 @@ def _close(thing) -> None:
         thing.close(timeout=CLOSE_TIMEOUT_S)
 
 
-def _compute_on_worker(group: Group, settings: Settings) -> list[dict]:
-    """:func:`compute_group` on a Dask worker: with ``threads`` unset, the worker's cores shared among its task threads."""
+class _WorkerVersionError(RuntimeError):
+    """A worker runs another skinage than the client (its cells could differ): the build stops."""
+
+
+def _compute_on_worker(group: Group, settings: Settings, version: str) -> list[dict]:
+    """:func:`compute_group` on a Dask worker of the client's skinage ``version``; with ``threads`` unset, the
+    worker's cores are shared among its task threads."""
+    import skinage
+
+    if skinage.__version__ != version:
+        raise _WorkerVersionError(skinage.__version__)
     if settings.threads is None:
         from distributed import get_worker
 
@@ -447,10 +456,18 @@ def _on_dask(client, work, settings: Settings, write) -> None:
     """The groups as Dask tasks; results are written here, in the order they finish."""
     from distributed import as_completed
 
-    futures = {client.submit(_compute_on_worker, g, settings, pure=False): g for g in work}
+    import skinage
+
+    version = skinage.__version__
+    futures = {client.submit(_compute_on_worker, g, settings, version, pure=False): g for g in work}
     for future in as_completed(futures):  # closing the client (on any exit) releases what is left
         try:
             values = future.result()
+        except _WorkerVersionError as err:
+            raise SkinageValueError(
+                "--scheduler", f"a cluster with a worker running skinage {err}", f"workers running skinage {version}, "
+                "as this build does (the cells written so far are kept)",
+            ) from None  # fmt: skip
         except _cluster_failures() as err:
             from distributed.scheduler import KilledWorker
 
