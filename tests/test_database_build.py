@@ -156,10 +156,10 @@ def reference(tmp_path_factory) -> Path:
 
 def test_killed_or_interrupted_at_any_moment_the_resumed_build_gives_the_same_store(reference, tmp_path, capsys):
     # One store, one command run again and again: SIGKILLed early (importing), while creating the store, and
-    # after its first cell; then SIGTERM and Ctrl-C (SIGINT) after a further cell each (exit 143 / 130, one
-    # line). After each, verify sees only absent cells (never a torn one) and every complete cell equals the
-    # reference's; the run to the end equals the uninterrupted build bit for bit and leaves no temporary
-    # (chunk or store); a handled signal keeps every cell written before it.
+    # after its first cell (a second build meanwhile is refused); then SIGTERM and Ctrl-C (SIGINT) after a
+    # further cell each (exit 143 / 130, one line). After each, verify sees only absent cells (never a torn
+    # one), every complete cell equals the reference's and every cell written before the signal stays; the
+    # run to the end equals the uninterrupted build bit for bit and leaves no temporary (chunk or store).
     out = tmp_path / "db.zarr"
     creating = lambda: any(p.name.startswith(".db.zarr.") for p in tmp_path.iterdir())  # noqa: E731
     moments = [
@@ -181,6 +181,10 @@ def test_killed_or_interrupted_at_any_moment_the_resumed_build_gives_the_same_st
             elif not _wait_for(moment, proc, poll_s=0.002 if name == "creating the store" else 0.01):
                 assert proc.wait(timeout=30) == 0, proc.stderr.read()
                 continue  # it finished first (a fast machine): nothing to stop at this moment
+            if name == "first cell":  # a second build of the store meanwhile is refused: the first holds the lock
+                capsys.readouterr()
+                assert main(["database", "build", "--out", str(out), *GRID, "--quiet"]) == 2
+                assert "no other build is writing" in capsys.readouterr().err
             written = _complete_files(out)  # cells seen written when the signal is sent: all must stay
             (os.killpg if signum == signal.SIGKILL else os.kill)(proc.pid, signum)
             stdout, stderr = proc.communicate(timeout=30)
@@ -224,15 +228,15 @@ def test_local_cluster_ctrl_c_ends_quickly_and_a_resumed_build_equals_the_in_pro
     proc = _start(_build_command(out, "--workers", "2"), stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
     try:
         assert _wait_for(lambda: _complete(out) >= 1, proc)
-        if proc.poll() is None:
-            start = time.monotonic()
-            os.killpg(proc.pid, signal.SIGINT)
-            stdout, stderr = proc.communicate(timeout=30)
-            took = time.monotonic() - start
-            assert proc.returncode == 130, stderr
-            assert stderr.splitlines() == ["interrupted"] and stdout == ""
-            assert took < 15.0, took  # the close is bounded (5 s per client and cluster; 2 loaded cores)
-            assert _no_leftovers(proc.pid) == []
+        assert proc.poll() is None  # a group takes seconds: the build is still running
+        start = time.monotonic()
+        os.killpg(proc.pid, signal.SIGINT)
+        stdout, stderr = proc.communicate(timeout=30)
+        took = time.monotonic() - start
+        assert proc.returncode == 130, stderr
+        assert stderr.splitlines() == ["interrupted"] and stdout == ""
+        assert took < 15.0, took  # the close is bounded (5 s per client and cluster; 2 loaded cores)
+        assert _no_leftovers(proc.pid) == []
     finally:
         _kill_group(proc)
     assert _complete(out) >= 1
@@ -242,7 +246,8 @@ def test_local_cluster_ctrl_c_ends_quickly_and_a_resumed_build_equals_the_in_pro
     result = subprocess.run(command, env=ENV, capture_output=True, text=True, timeout=BUILD_TIMEOUT_S)
     assert result.returncode == 0 and result.stderr == "", result.stderr  # nothing from distributed
     summary = result.stdout.splitlines()  # without --quiet, off a terminal: the summary line only
-    assert len(summary) == 1 and summary[0].startswith(f"{N_CELLS - kept} cells computed, {kept} already complete"), summary
+    assert len(summary) == 1, summary
+    assert summary[0].startswith(f"{N_CELLS - kept} cells computed, {kept} already complete"), summary
     _assert_same(out, reference)
 
 
