@@ -38,7 +38,7 @@ import zarr  # noqa: E402
 GRID = ["--skin-types", "I", "--ages", "20,50,80", "--xi", "0,1", "--wavelengths", "450,550,650",
         "--photons", "2000", "--seed", "3"]  # fmt: skip
 N_CELLS = 6
-CLI = [sys.executable, "-c", "from skinage.cli import run; run()"]
+CLI = [sys.executable, "-m", "skinage.cli"]
 # The package's parent first on the path: subprocesses (and Dask workers) import this very skinage.
 ENV = {
     **os.environ,
