@@ -114,11 +114,11 @@ def _existing(path: Path) -> bool:
     return True
 
 
-def _lock(path: Path, *, wait: bool = False) -> int:
+def _lock(path: Path) -> int:
     """An open descriptor holding the exclusive lock of the store at ``path`` (released by the OS if the process dies)."""
     fd = os.open(path / LOCK_NAME, os.O_RDWR | os.O_CREAT, 0o644)
     try:
-        fcntl.flock(fd, fcntl.LOCK_EX if wait else fcntl.LOCK_EX | fcntl.LOCK_NB)
+        fcntl.flock(fd, fcntl.LOCK_EX | fcntl.LOCK_NB)
     except BlockingIOError:
         os.close(fd)
         raise SkinageValueError("--out", str(path), "a store no other build is writing (one is running)") from None
@@ -167,12 +167,13 @@ def _remove_stale_creations(path: Path) -> None:
 
 
 def _alive(pid: int) -> bool:
+    """Whether process ``pid`` of this host exists (another user's counts)."""
     try:
         os.kill(pid, 0)
     except ProcessLookupError:
         return False
     except PermissionError:
-        return True
+        pass
     return True
 
 
@@ -384,14 +385,12 @@ def _client(workers: int | None, scheduler: str | None):
     import logging
     import warnings
 
-    import dask
     from distributed import Client, LocalCluster
 
     _quiet_distributed()
     with contextlib.ExitStack() as stack:
         stack.enter_context(warnings.catch_warnings())
         warnings.filterwarnings("ignore", module="distributed")  # closing warns of lost connections, by design here
-        stack.enter_context(dask.config.set({"distributed.admin.tick.limit": "1h"}))
         if scheduler is not None:
             address = _scheduler_host_port(scheduler)
             no_answer = SkinageValueError(
