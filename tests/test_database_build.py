@@ -384,7 +384,13 @@ def test_out_that_is_not_a_store_is_refused(reference, tmp_path, capsys):
     meta = json.loads((other_schema / "zarr.json").read_text())
     meta["attributes"]["skinage_schema_version"] = 99
     (other_schema / "zarr.json").write_text(json.dumps(meta))
-    for out, accepted in ((a_file, "this path is a file"), (foreign, "a skinage database"), (other_schema, "schema 1")):
+    cases = (
+        (a_file, "this path is a file"),
+        (a_file / "db.zarr", "a path where a folder can be created"),
+        (foreign, "a skinage database"),
+        (other_schema, "schema 1"),
+    )
+    for out, accepted in cases:
         before = _tree_hash(tmp_path)
         capsys.readouterr()
         assert main(["database", "build", "--out", str(out), *GRID, "--quiet"]) == 2

@@ -146,7 +146,13 @@ def _creating_prefix(path: Path) -> str:
 def _remove_stale_creations(path: Path) -> None:
     """Temporaries of store creations that were killed before their rename (none of a live build)."""
     host = socket.gethostname()
-    for tmp in path.parent.glob(_creating_prefix(path) + "*.creating"):
+    try:
+        siblings = list(path.parent.iterdir())
+    except OSError:
+        return  # no parent folder yet: nothing to remove
+    for tmp in siblings:
+        if not (tmp.name.startswith(_creating_prefix(path)) and tmp.name.endswith(".creating")):
+            continue
         if not tmp.is_dir() or tmp.is_symlink():
             continue
         if (tmp / LOCK_NAME).exists():
@@ -191,7 +197,12 @@ def _create(path: Path, axes: Axes, settings: Settings) -> int | None:
     shutil.rmtree(tmp, ignore_errors=True)  # this process's own, from an earlier attempt
     fd = None
     try:
-        store.create(tmp, axes, settings, names, N_RINGS)
+        try:
+            store.create(tmp, axes, settings, names, N_RINGS)
+        except OSError as err:
+            raise SkinageValueError(
+                "--out", str(path), f"a path where a folder can be created ({err.strerror or err})"
+            ) from None
         fd = _lock(tmp)
         try:
             os.rename(tmp, path)  # atomic; replaces an empty folder, never a non-empty one
