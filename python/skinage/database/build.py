@@ -13,13 +13,27 @@ writes never race and two builds never interleave. A group is a pure function of
 settings (:func:`skinage.database.compute.compute_group`), so a group recomputed after a crash, a
 killed worker or a resumed build gives the same bits; only cells not yet complete are written, so
 nothing finished is ever rewritten.
+
+Atomic creation: a new store is written under a temporary sibling name (``.NAME.HOST-PID.creating``),
+its lock taken, and renamed into place once its metadata is whole; so the path holds either nothing
+or a whole store, whatever moment a build was killed at, and the build that created it holds its lock
+from the start. Temporaries left by a killed creation are removed by the next build of that path.
+
+On Dask, the workers only compute: they return each group's arrays to this process, which writes
+them; so workers need the same skinage installed, not access to the store. A worker lost mid-task is
+replaced by the scheduler running the group again elsewhere (same bits: the group is pure).
 """
 
 from __future__ import annotations
 
 import contextlib
+import errno
 import fcntl
 import os
+import shutil
+import signal
+import socket
+import threading
 import time
 from collections.abc import Callable, Iterator
 from dataclasses import dataclass, replace
@@ -32,13 +46,19 @@ from skinage.database.cells import AXES, Axes, Cell
 from skinage.database.compute import Group, Settings, cell_optics, compute_group, plan
 from skinage.errors import SkinageValueError
 
-__all__ = ["BuildPlan", "build", "dry_run", "estimate_seconds", "info", "verify"]
+__all__ = ["BuildPlan", "ClusterError", "build", "dry_run", "estimate_seconds", "info", "verify"]
 
 LOCK_NAME = ".skinage-build.lock"
 SCHEDULER_TIMEOUT_S = 5.0
+CLOSE_TIMEOUT_S = 5.0
 
 ProgressCallback = Callable[[int, int], None]
 """``on_progress(cells_done, cells_to_do)``, called after each cell is written."""
+
+
+class ClusterError(RuntimeError):
+    """The Dask cluster stopped during a build (scheduler lost, a group killed its workers): the cells written
+    so far are kept; building again continues from them."""
 
 
 @dataclass(frozen=True)
@@ -78,27 +98,125 @@ def _plan(axes: Axes, settings: Settings, done: np.ndarray | None) -> BuildPlan:
 def _existing(path: Path) -> bool:
     """True for a store to continue; False for a path to create; refuses a file or a foreign folder."""
     if not path.exists():
+        if path.is_symlink():
+            raise SkinageValueError("--out", str(path), "a folder for the Zarr store (this path is a broken link)")
         return False
     if not path.is_dir():
         raise SkinageValueError("--out", str(path), "a folder for the Zarr store (this path is a file)")
     if not any(path.iterdir()):
         return False
-    store.read_attrs(path)  # refuses a folder that is not a skinage database
+    try:
+        store.read_attrs(path)  # refuses a folder that is not a skinage database
+    except SkinageValueError as err:
+        if err.accepted.startswith("a skinage database"):
+            raise SkinageValueError("--out", err.value, "a new path, an empty folder or " + err.accepted) from None
+        raise SkinageValueError("--out", err.value, err.accepted) from None
     return True
 
 
-@contextlib.contextmanager
-def _locked(path: Path) -> Iterator[None]:
-    """An exclusive lock on the store for the build's lifetime (released by the OS if the process dies)."""
+def _lock(path: Path) -> int:
+    """An open descriptor holding the exclusive lock of the store at ``path`` (released by the OS if the process dies)."""
     fd = os.open(path / LOCK_NAME, os.O_RDWR | os.O_CREAT, 0o644)
     try:
-        try:
-            fcntl.flock(fd, fcntl.LOCK_EX | fcntl.LOCK_NB)
-        except BlockingIOError:
-            raise SkinageValueError("--out", str(path), "a store no other build is writing (one is running)") from None
+        fcntl.flock(fd, fcntl.LOCK_EX | fcntl.LOCK_NB)
+    except BlockingIOError:
+        os.close(fd)
+        raise SkinageValueError("--out", str(path), "a store no other build is writing (one is running)") from None
+    except BaseException:
+        os.close(fd)
+        raise
+    return fd
+
+
+@contextlib.contextmanager
+def _locked(path: Path, fd: int | None = None) -> Iterator[None]:
+    """The exclusive lock on the store for the build's lifetime; ``fd``: a lock already held (a new store)."""
+    if fd is None:
+        fd = _lock(path)
+    try:
         yield
     finally:
         os.close(fd)
+
+
+def _creating_prefix(path: Path) -> str:
+    return f".{path.name}."
+
+
+def _remove_stale_creations(path: Path) -> None:
+    """Temporaries of store creations that were killed before their rename (none of a live build)."""
+    host = socket.gethostname()
+    try:
+        siblings = list(path.parent.iterdir())
+    except OSError:
+        return  # no parent folder yet: nothing to remove
+    for tmp in siblings:
+        if not (tmp.name.startswith(_creating_prefix(path)) and tmp.name.endswith(".creating")):
+            continue
+        if not tmp.is_dir() or tmp.is_symlink():
+            continue
+        if (tmp / LOCK_NAME).exists():
+            try:
+                fd = _lock(tmp)
+            except (SkinageValueError, OSError):
+                continue  # a build is creating it now
+            try:
+                shutil.rmtree(tmp, ignore_errors=True)
+            finally:
+                os.close(fd)
+            continue
+        # Killed while xarray wrote the metadata (its lock not yet taken): the creator's pid tells.
+        owner = tmp.name[len(_creating_prefix(path)) : -len(".creating")]
+        owner_host, _, pid = owner.rpartition("-")
+        if owner_host == host and pid.isdigit() and not _alive(int(pid)) or time.time() - tmp.stat().st_mtime > 3600:
+            shutil.rmtree(tmp, ignore_errors=True)
+
+
+def _alive(pid: int) -> bool:
+    """Whether process ``pid`` of this host exists (another user's counts)."""
+    try:
+        os.kill(pid, 0)
+    except ProcessLookupError:
+        return False
+    except PermissionError:
+        pass
+    return True
+
+
+def _create(path: Path, axes: Axes, settings: Settings) -> int | None:
+    """
+    A new store at ``path``, written under a temporary sibling and renamed into place whole; returns
+    the descriptor holding its lock, or None when another build created the path first.
+    """
+    from skinage.pipeline import N_RINGS
+
+    _remove_stale_creations(path)
+    names = tuple(layer.name for layer in cell_optics(axes.cells()[0], settings).layers)
+    tmp = path.parent / f"{_creating_prefix(path)}{socket.gethostname()}-{os.getpid()}.creating"
+    shutil.rmtree(tmp, ignore_errors=True)  # this process's own, from an earlier attempt
+    fd = None
+    try:
+        try:
+            store.create(tmp, axes, settings, names, N_RINGS)
+        except OSError as err:
+            raise SkinageValueError(
+                "--out", str(path), f"a path where a folder can be created ({err.strerror or err})"
+            ) from None
+        fd = _lock(tmp)
+        try:
+            os.rename(tmp, path)  # atomic; replaces an empty folder, never a non-empty one
+        except OSError as err:
+            if err.errno not in (errno.ENOTEMPTY, errno.EEXIST):
+                raise
+            shutil.rmtree(tmp, ignore_errors=True)
+            os.close(fd)
+            return None  # another build created it first: continue it (under its lock)
+        return fd
+    except BaseException:
+        shutil.rmtree(tmp, ignore_errors=True)
+        if fd is not None:
+            os.close(fd)
+        raise
 
 
 def _remove_partials(path: Path) -> None:
@@ -151,84 +269,232 @@ def build(
     SkinageValueError
         For a path that is a file or another store, a store of another build, a scheduler that does not
         answer, or bad settings; nothing in an existing store is changed.
+    ClusterError
+        The Dask cluster stopped mid-build: the cells written so far stay; building again continues.
     KeyboardInterrupt
         Interrupted: the cells written so far stay; building again continues from them.
     """
     path = Path(path)
     _check_settings(settings)
-    if workers is not None and scheduler is not None:
-        raise SkinageValueError("--workers", workers, "not together with --scheduler (choose one)")
-    if workers is not None and not (isinstance(workers, int) and 1 <= workers <= 1024):
-        raise SkinageValueError("--workers", workers, "a whole number in [1, 1024]")
-    if not _existing(path):
-        first = axes.cells()[0]
-        from skinage.pipeline import N_RINGS
-
-        names = tuple(layer.name for layer in cell_optics(first, settings).layers)
-        store.create(path, axes, settings, names, N_RINGS)
-    with _locked(path):
+    _check_cluster(workers, scheduler)
+    if _existing(path):
+        store.open_for_build(path, axes, settings)  # refuses another build before a cluster is started
+    with contextlib.ExitStack() as stack:
+        client = None
+        if workers is not None or scheduler is not None:
+            client = stack.enter_context(_client(workers, scheduler))
+        fd = None if _existing(path) else _create(path, axes, settings)
+        stack.enter_context(_locked(path, fd))
         group = store.open_for_build(path, axes, settings)
         _remove_partials(path)
-        the_plan = _plan(axes, settings, store.complete_mask(group))
+        done_mask = store.complete_mask(group)
+        the_plan = _plan(axes, settings, done_mask)
         to_do = the_plan.cells - the_plan.complete
         done = [0]
-        done_mask = store.complete_mask(group)
 
         def write(g: Group, values: list[dict]) -> None:
             for cell, cell_values in zip(g.cells, values):
                 index = axes.index(cell)
                 if done_mask[index]:
                     continue  # complete already: never rewritten
-                store.write_cell(group, index, cell_values)
+                with _signals_held():
+                    store.write_cell(group, index, cell_values)
                 done_mask[index] = True
                 done[0] += 1
                 if on_progress is not None:
                     on_progress(done[0], to_do)
 
-        if workers is None and scheduler is None:
+        if client is None:
             for g in the_plan.work:
                 write(g, compute_group(g, settings))
         else:
-            _on_dask(the_plan.work, settings, workers, scheduler, write)
+            if workers is not None and settings.threads is None:  # the local cores shared among the workers
+                settings = replace(settings, threads=max(1, _cores() // workers))
+            _on_dask(client, the_plan.work, settings, write)
     return the_plan
 
 
-def _client(workers: int | None, scheduler: str | None):
-    """A Dask client: on a new local cluster of ``workers`` processes, or on the cluster at ``scheduler``."""
+@contextlib.contextmanager
+def _signals_held() -> Iterator[None]:
+    """
+    Ctrl-C and SIGTERM held while a cell is written and acted on after it: zarr writes on its own event
+    loop, and a write interrupted there leaves tasks pending that asyncio reports at exit. (A kill is
+    still safe: chunks are renamed into place and the flag is written last.) Only in the main thread,
+    and only for signals with a Python handler.
+    """
+    if threading.current_thread() is not threading.main_thread():
+        yield
+        return
+    held: list[int] = []
+    previous = {}
+    for signum in (signal.SIGINT, signal.SIGTERM):
+        handler = signal.getsignal(signum)
+        if callable(handler):
+            previous[signum] = signal.signal(signum, lambda n, _frame: held.append(n))
+    try:
+        yield
+    finally:
+        for signum, handler in previous.items():
+            signal.signal(signum, handler)
+        if held:
+            previous[held[0]](held[0], None)  # as if it came now: the CLI's handler raises KeyboardInterrupt
+
+
+def _check_cluster(workers: int | None, scheduler: str | None) -> None:
+    """``workers`` and ``scheduler``: at most one, each well formed (the address is parsed, not yet reached)."""
+    if workers is not None and scheduler is not None:
+        raise SkinageValueError("--workers", workers, "not together with --scheduler (choose one)")
+    if workers is not None and (isinstance(workers, bool) or not isinstance(workers, int) or not 1 <= workers <= 1024):
+        raise SkinageValueError("--workers", workers, "a whole number in [1, 1024]")
+    if scheduler is not None:
+        _scheduler_host_port(scheduler)
+
+
+def _scheduler_host_port(scheduler: object) -> tuple[str, int] | None:
+    """``(host, port)`` of a ``tcp://HOST:PORT`` address (None for another scheme distributed knows); refuses a malformed one."""
+    from distributed.comm import parse_address, parse_host_port
+    from distributed.comm.registry import backends
+
+    accepted = "the address of a running Dask scheduler, tcp://HOST:PORT"
+    if not isinstance(scheduler, str) or "://" not in scheduler:
+        raise SkinageValueError("--scheduler", scheduler, accepted)
+    try:
+        scheme, location = parse_address(scheduler, strict=True)
+        if scheme not in backends:
+            raise ValueError(scheme)
+        if scheme != "tcp":
+            return None
+        host, port = parse_host_port(location)
+    except (ValueError, TypeError):
+        raise SkinageValueError("--scheduler", scheduler, accepted) from None
+    if not host or port is None or not 1 <= int(port) <= 65535:
+        raise SkinageValueError("--scheduler", scheduler, accepted)
+    return host, int(port)
+
+
+def _cores() -> int:
+    try:
+        return len(os.sched_getaffinity(0))
+    except AttributeError:  # not on Linux
+        return os.cpu_count() or 1
+
+
+def _quiet_distributed() -> None:
+    """distributed's logs (start, stop, lost connections) off the user's terminal: the build reports itself."""
     import logging
+
+    prefixes = ("distributed", "tornado", "asyncio", "bokeh")
+    for name in [*prefixes, *logging.root.manager.loggerDict]:  # distributed's config sets its loggers' levels
+        if name.startswith(prefixes):
+            logging.getLogger(name).setLevel(logging.CRITICAL)
+
+
+@contextlib.contextmanager
+def _client(workers: int | None, scheduler: str | None):
+    """A Dask client: on a new local cluster of ``workers`` processes, or on the cluster at ``scheduler``; closed on exit."""
+    import logging
+    import warnings
 
     from distributed import Client, LocalCluster
 
-    logging.getLogger("distributed").setLevel(logging.ERROR)
-    if scheduler is not None:
-        try:
-            return Client(scheduler, timeout=SCHEDULER_TIMEOUT_S), None
-        except (OSError, TimeoutError, ValueError, TypeError):
-            raise SkinageValueError(
+    _quiet_distributed()
+    with contextlib.ExitStack() as stack:
+        stack.enter_context(warnings.catch_warnings())
+        warnings.filterwarnings("ignore", module="distributed")  # closing warns of lost connections, by design here
+        if scheduler is not None:
+            address = _scheduler_host_port(scheduler)
+            no_answer = SkinageValueError(
                 "--scheduler", scheduler,
                 f"the address of a running Dask scheduler, tcp://HOST:PORT (none answered within {SCHEDULER_TIMEOUT_S:g} s)",
-            ) from None  # fmt: skip
-    cluster = LocalCluster(
-        n_workers=workers, threads_per_worker=1, processes=True, dashboard_address=None, silence_logs=logging.ERROR
-    )
-    return Client(cluster), cluster
+            )  # fmt: skip
+            if address is not None:  # a quick probe: a failed Client would linger until the interpreter exits
+                try:
+                    socket.create_connection(address, timeout=SCHEDULER_TIMEOUT_S).close()
+                except OSError:
+                    raise no_answer from None
+            try:
+                client = Client(scheduler, timeout=SCHEDULER_TIMEOUT_S)
+            except (OSError, TimeoutError, ValueError, TypeError):
+                raise no_answer from None
+            stack.callback(_close, client)
+        else:
+            # Ctrl-C at a terminal signals the whole process group: the workers leave it to this process,
+            # which closes them (else each prints its own KeyboardInterrupt). A child started while SIGINT
+            # is ignored keeps ignoring it, so it is ignored while they start (a Ctrl-C in those seconds is lost).
+            in_main = threading.current_thread() is threading.main_thread()
+            previous = signal.signal(signal.SIGINT, signal.SIG_IGN) if in_main else None
+            try:
+                cluster = LocalCluster(
+                    n_workers=workers, threads_per_worker=1, processes=True, dashboard_address=None,
+                    silence_logs=logging.CRITICAL, scheduler_port=0,
+                )  # fmt: skip
+            finally:
+                if in_main:
+                    signal.signal(signal.SIGINT, previous)
+            stack.callback(_close, cluster)
+            client = Client(cluster)
+            stack.callback(_close, client)
+        yield client
 
 
-def _on_dask(work, settings: Settings, workers, scheduler, write) -> None:
+def _close(thing) -> None:
+    """Close a client or cluster, bounded in time, whatever state it is in (an interrupt included)."""
+    with contextlib.suppress(Exception):
+        thing.close(timeout=CLOSE_TIMEOUT_S)
+
+
+class _WorkerVersionError(RuntimeError):
+    """A worker runs another skinage than the client (its cells could differ): the build stops."""
+
+
+def _compute_on_worker(group: Group, settings: Settings, version: str) -> list[dict]:
+    """:func:`compute_group` on a Dask worker of the client's skinage ``version``; with ``threads`` unset, the
+    worker's cores are shared among its task threads."""
+    import skinage
+
+    if skinage.__version__ != version:
+        raise _WorkerVersionError(skinage.__version__)
+    if settings.threads is None:
+        from distributed import get_worker
+
+        settings = replace(settings, threads=max(1, _cores() // max(1, get_worker().state.nthreads)))
+    return compute_group(group, settings)
+
+
+def _on_dask(client, work, settings: Settings, write) -> None:
     """The groups as Dask tasks; results are written here, in the order they finish."""
     from distributed import as_completed
 
-    client, cluster = _client(workers, scheduler)
-    try:
-        if workers is not None:  # the local cores shared among the workers
-            settings = replace(settings, threads=max(1, (os.cpu_count() or 1) // workers))
-        futures = {client.submit(compute_group, g, settings, pure=False): g for g in work}
-        for future in as_completed(futures):
-            write(futures[future], future.result())
-    finally:
-        client.close()
-        if cluster is not None:
-            cluster.close()
+    import skinage
+
+    version = skinage.__version__
+    futures = {client.submit(_compute_on_worker, g, settings, version, pure=False): g for g in work}
+    for future in as_completed(futures):  # closing the client (on any exit) releases what is left
+        try:
+            values = future.result()
+        except _WorkerVersionError as err:
+            raise SkinageValueError(
+                "--scheduler", f"a cluster with a worker running skinage {err}", f"workers running skinage {version}, "
+                "as this build does (the cells written so far are kept)",
+            ) from None  # fmt: skip
+        except _cluster_failures() as err:
+            from distributed.scheduler import KilledWorker
+
+            if isinstance(err, KilledWorker):
+                raise ClusterError("a scattering group's task ended every worker that ran it (KilledWorker)") from err
+            raise ClusterError("the connection to the Dask scheduler was lost") from err
+        write(futures[future], values)
+
+
+def _cluster_failures() -> tuple[type[BaseException], ...]:
+    """What a lost scheduler or too many lost workers raise from a future (a group's own error is not one)."""
+    import asyncio
+    import concurrent.futures
+
+    from distributed.comm import CommClosedError
+    from distributed.scheduler import KilledWorker
+
+    return (KilledWorker, CommClosedError, asyncio.CancelledError, concurrent.futures.CancelledError)
 
 
 def verify(path: str | Path) -> list[str]:

@@ -85,7 +85,7 @@ VARIABLES: dict[str, tuple[tuple[str, ...], str, str, str]] = {
 
 
 def _attrs(axes: Axes, settings: Settings) -> dict:
-    """The store's attributes; everything but the version must match for a build to continue a store."""
+    """The store's attributes; all of them, the skinage version included, must match for a build to continue a store."""
     return {
         "title": "skinage skin-aging profile database",
         "skinage_schema_version": SCHEMA_VERSION,
