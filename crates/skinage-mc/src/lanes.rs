@@ -1356,11 +1356,112 @@ register_kernel!(
     PairKernel, Y16, Y8, YMask16, YMask, draw = crate::avx2::draw
 );
 
+/// Which tracer runs a batch. [`Tracer::Auto`] (the default) is the widest lane tracer the
+/// processor has; the others are for benchmarks and tests (`SKINAGE_TRACER`, [`Tracer::from_env`]).
+/// The lane tracers give the same bits; [`Tracer::Scalar`] (photon.rs alone, one photon at a
+/// time, double precision) draws its numbers differently and gives other bits, with the same
+/// expectations.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
+pub enum Tracer {
+    #[default]
+    Auto,
+    Scalar,
+    Portable,
+    Avx2,
+    Avx512,
+}
+
+impl Tracer {
+    /// Every tracer by name, as `SKINAGE_TRACER` spells it.
+    pub const NAMES: [(&'static str, Tracer); 5] =
+        [("auto", Tracer::Auto), ("scalar", Tracer::Scalar), ("portable", Tracer::Portable), ("avx2", Tracer::Avx2), ("avx512", Tracer::Avx512)];
+
+    /// The tracer named by the environment variable `SKINAGE_TRACER` (`auto`, `scalar`,
+    /// `portable`, `avx2`, `avx512`), `Auto` when it is unset; an unknown name, or an instruction
+    /// set this processor lacks, is an error naming the accepted values.
+    pub fn from_env() -> Result<Tracer, crate::error::InputError> {
+        let Ok(name) = std::env::var("SKINAGE_TRACER") else { return Ok(Tracer::Auto) };
+        let accepted = || Tracer::NAMES.iter().filter(|(_, t)| t.is_available()).map(|(n, _)| *n).collect::<Vec<_>>().join(", ");
+        match Tracer::NAMES.iter().find(|(n, _)| *n == name) {
+            Some(&(_, t)) if t.is_available() => Ok(t),
+            _ => Err(crate::error::InputError::out_of_range("SKINAGE_TRACER", &name, format!("one of {} on this processor", accepted()))),
+        }
+    }
+
+    /// Whether this processor can run the tracer.
+    pub fn is_available(self) -> bool {
+        match self {
+            Tracer::Auto | Tracer::Scalar | Tracer::Portable => true,
+            #[cfg(target_arch = "x86_64")]
+            Tracer::Avx2 => std::arch::is_x86_feature_detected!("avx2") && std::arch::is_x86_feature_detected!("fma"),
+            #[cfg(target_arch = "x86_64")]
+            Tracer::Avx512 => has_avx512(),
+            #[cfg(not(target_arch = "x86_64"))]
+            Tracer::Avx2 | Tracer::Avx512 => false,
+        }
+    }
+
+    /// The lane tracer `Auto` stands for on this processor (others are themselves).
+    pub fn resolved(self) -> Tracer {
+        if self != Tracer::Auto {
+            return self;
+        }
+        if Tracer::Avx512.is_available() {
+            Tracer::Avx512
+        } else if Tracer::Avx2.is_available() {
+            Tracer::Avx2
+        } else {
+            Tracer::Portable
+        }
+    }
+}
+
+/// Whether the processor has what the AVX-512 tracer uses.
+#[cfg(target_arch = "x86_64")]
+fn has_avx512() -> bool {
+    use std::arch::is_x86_feature_detected as has;
+    has!("avx512f") && has!("avx512dq") && has!("avx512vl") && has!("avx2") && has!("fma")
+}
+
 /// Traces photons `first_photon .. first_photon + photons` of the run through the lanes, into
 /// `tally`, with the widest instruction set the processor has. Returns false, with `tally`
 /// incomplete, when `stop` was set before the batch finished.
 pub fn trace_batch(m: &Medium, roulette: Roulette, seed: u64, first_photon: u64, photons: u64, tally: &mut Tally, stop: &AtomicBool) -> bool {
     trace_batch_searching(m, roulette, seed, first_photon, photons, LANE_SEARCH_ITERATIONS, tally, stop)
+}
+
+/// [`trace_batch`] with the given tracer. A tracer the processor lacks falls back to `Auto`'s
+/// (`Tracer::from_env` refuses such a name before a run).
+#[allow(clippy::too_many_arguments)]
+pub fn trace_batch_with(tracer: Tracer, m: &Medium, roulette: Roulette, seed: u64, first_photon: u64, photons: u64, tally: &mut Tally, stop: &AtomicBool) -> bool {
+    let tracer = if tracer.is_available() { tracer.resolved() } else { Tracer::Auto.resolved() };
+    let it = LANE_SEARCH_ITERATIONS;
+    // SAFETY: each lane tracer runs only where the processor has its features (is_available).
+    match tracer {
+        Tracer::Scalar => trace_batch_scalar(m, roulette, seed, first_photon, photons, tally, stop),
+        #[cfg(target_arch = "x86_64")]
+        Tracer::Avx512 => unsafe { avx512::trace(m, roulette, seed, first_photon, photons, it, tally, stop) },
+        #[cfg(target_arch = "x86_64")]
+        Tracer::Avx2 => unsafe { avx2::trace(m, roulette, seed, first_photon, photons, it, tally, stop) },
+        _ => unsafe { portable::trace(m, roulette, seed, first_photon, photons, it, tally, stop) },
+    }
+}
+
+/// The scalar tracer alone (photon.rs), photon after photon, each on its own stream (its first
+/// free path drawn at launch as in the lanes, then photon.rs's own draws): the reference form of
+/// the physics, timed against the lanes by `bench/bench_tracers.py`.
+pub fn trace_batch_scalar(m: &Medium, roulette: Roulette, seed: u64, first_photon: u64, photons: u64, tally: &mut Tally, stop: &AtomicBool) -> bool {
+    for n in 0..photons {
+        if stop.load(Ordering::Relaxed) {
+            return false;
+        }
+        let mut p = Photon::launch(m, tally.new_photon(m.n_layers()));
+        let mut rng = PhotonRng(stream_state(seed, first_photon + n));
+        p.free_path = rng.free_path();
+        while step(m, roulette, &mut p, &mut rng, tally) {}
+        tally.close_photon(&p.sums);
+    }
+    true
 }
 
 /// [`trace_batch`] with `search_iterations` rounds of the vector interface search.
@@ -1370,7 +1471,7 @@ fn trace_batch_searching(m: &Medium, roulette: Roulette, seed: u64, first_photon
     {
         use std::arch::is_x86_feature_detected as has;
         // SAFETY: each tracer runs only where the processor has the features it was compiled for.
-        if has!("avx512f") && has!("avx512dq") && has!("avx512vl") && has!("fma") {
+        if has_avx512() {
             return unsafe { avx512::trace(m, roulette, seed, first_photon, photons, search_iterations, tally, stop) };
         }
         if has!("avx2") && has!("fma") {
@@ -1446,6 +1547,31 @@ mod tests {
         }
         let r = total.to_result(m.r_specular);
         [(r.r_diffuse, r.r_diffuse_stderr), (r.t_total, r.t_total_stderr), (r.a_total, r.a_total_stderr)]
+    }
+
+    #[test]
+    fn the_scalar_tracer_alone_agrees_with_the_lanes() {
+        // Pick::Scalar (benchmarks) draws differently, so only the expectations agree: 1e5
+        // photons each, independent seeds, within 4 combined s.e.
+        type Pick = crate::lanes::Tracer;
+        let (m, grid) = (skin_with_junction(), GRID);
+        let totals = |tracer: Pick, seed: u64| {
+            let mut total = Tally::new(grid, m.n_layers(), false, false);
+            for k in 0..10 {
+                let mut t = Tally::new(grid, m.n_layers(), false, false);
+                assert!(trace_batch_with(tracer, &m, ROULETTE, seed, k * 10_000, 10_000, &mut t, &AtomicBool::new(false)));
+                total.fold(t);
+            }
+            let r = total.to_result(m.r_specular);
+            [(r.r_diffuse, r.r_diffuse_stderr), (r.t_total, r.t_total_stderr), (r.a_total, r.a_total_stderr)]
+        };
+        let (lanes, scalar) = (totals(Pick::Auto, 6), totals(Pick::Scalar, 7));
+        for (name, ((a, sa), (b, sb))) in ["Rd", "Tt", "A"].iter().zip(lanes.iter().zip(&scalar)) {
+            let se = (sa * sa + sb * sb).sqrt();
+            assert!((a - b).abs() <= 4.0 * se, "{name}: lanes {a} vs scalar {b} ({:.1} s.e.)", (a - b).abs() / se);
+        }
+        assert_ne!(Pick::Auto.resolved(), Pick::Auto);
+        assert!(Pick::Scalar.is_available() && Pick::Portable.is_available());
     }
 
     #[test]

@@ -30,12 +30,16 @@ pub struct Accumulator {
     total: Tally,
     batches_done: u64,
     pool: Option<rayon::ThreadPool>,
+    tracer: lanes::Tracer,
 }
 
 impl Accumulator {
-    /// Validates the configuration and prepares the stack.
+    /// Validates the configuration and prepares the stack. The tracer is the processor's widest
+    /// lane tracer unless the environment variable `SKINAGE_TRACER` names another
+    /// ([`lanes::Tracer::from_env`]; for benchmarks).
     pub fn new(stack: &Stack, cfg: &RunConfig) -> Result<Self, InputError> {
         cfg.validate()?;
+        let tracer = lanes::Tracer::from_env()?;
         let medium = Medium::new(stack)?;
         let pool = match cfg.threads {
             None => None,
@@ -47,7 +51,7 @@ impl Accumulator {
             ),
         };
         let total = Tally::new(cfg.grid, medium.n_layers(), cfg.record_2d, cfg.record_exits);
-        Ok(Self { medium, cfg: cfg.clone(), total, batches_done: 0, pool })
+        Ok(Self { medium, cfg: cfg.clone(), total, batches_done: 0, pool, tracer })
     }
 
     /// Number of batches of the whole run: ⌈photons / BATCH_PHOTONS⌉.
@@ -111,7 +115,7 @@ impl Accumulator {
         let photons = BATCH_PHOTONS.min(cfg.photons - k * BATCH_PHOTONS);
         let roulette = Roulette { weight_threshold: cfg.weight_threshold, chance: cfg.roulette_chance };
         let mut tally = Tally::new(cfg.grid, self.medium.n_layers(), cfg.record_2d, cfg.record_exits);
-        lanes::trace_batch(&self.medium, roulette, cfg.seed, k * BATCH_PHOTONS, photons, &mut tally, stop).then_some(tally)
+        lanes::trace_batch_with(self.tracer, &self.medium, roulette, cfg.seed, k * BATCH_PHOTONS, photons, &mut tally, stop).then_some(tally)
     }
 }
 
