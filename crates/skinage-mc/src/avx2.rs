@@ -9,10 +9,13 @@
 //! formulas give the same bits with either type. Lane flags are vectors of all-ones or zero lanes
 //! (AVX2 has no mask registers); a blend reads their sign bits.
 //!
-//! Safety: every method executes AVX2/FMA instructions, so these types may only be used where the
-//! processor has them. The module is private to the crate and its only user is lanes.rs's register
-//! kernel for the AVX2 tracer, `unsafe` and called only after run-time detection; `load`, the way
-//! in from the array forms, is `unsafe` to mark that contract.
+//! Safety: every method executes AVX2/FMA instructions. A value of these types is the proof that
+//! the processor has them: the only ways to make one from nothing (`load`, `from_flags`, the
+//! permutations, `Q8::load`) are `unsafe` functions whose contract is that instruction set, and
+//! every safe method takes a value of the types (`Real::splat` and `Real::bits_splat` included,
+//! which take `self` as that witness). So no safe call can execute an instruction the processor
+//! lacks. The only callers are lanes.rs's register kernel and `draw`, run by the AVX2 tracer after
+//! run-time detection.
 
 use std::arch::x86_64::*;
 use std::ops::{Add, BitAnd, BitOr, BitXor, Div, Mul, Neg, Not, Shl, Shr, Sub};
@@ -73,7 +76,7 @@ macro_rules! pair {
         impl $mask {
             /// The flags of `m` (all-ones or zero lanes, as stored).
             #[inline(always)]
-            pub fn from_flags(m: $flags) -> $mask {
+            pub unsafe fn from_flags(m: $flags) -> $mask {
                 let h = m.0.len() / 2;
                 // SAFETY: as above; the flags are read as the float lanes' bits.
                 unsafe { $mask([$cast_f(_mm256_loadu_si256(m.0.as_ptr().cast())), $cast_f(_mm256_loadu_si256(m.0[h..].as_ptr().cast()))]) }
@@ -219,16 +222,16 @@ macro_rules! pair {
             type Mask = $mask;
             type Bits = $bits;
             #[inline(always)]
-            fn splat(x: f64) -> $y {
-                // SAFETY: as above.
+            fn splat(self, x: f64) -> $y {
+                // SAFETY: `self` exists, so the processor has the instruction set (module docs).
                 unsafe {
                     let v = $set1(x as $elem);
                     $y([v, v])
                 }
             }
             #[inline(always)]
-            fn bits_splat(x: u64) -> $bits {
-                // SAFETY: as above.
+            fn bits_splat(self, x: u64) -> $bits {
+                // SAFETY: `self` exists, so the processor has the instruction set (module docs).
                 unsafe {
                     let v = $iset1(x as $ielem as _);
                     $bits([v, v])
@@ -335,7 +338,7 @@ unsafe fn widen_flags(m: __m128) -> __m256d {
 impl Y16 {
     /// Per lane, entry `index` of a sixteen-entry table (the low four bits of each index).
     #[inline(always)]
-    pub fn permute(table: &[f32; L], index: &V16) -> Y16 {
+    pub unsafe fn permute(table: &[f32; L], index: &V16) -> Y16 {
         // SAFETY: as above; the loads read within `table` and `index`.
         unsafe {
             let (lo, hi) = (_mm256_loadu_ps(table.as_ptr()), _mm256_loadu_ps(table[W..].as_ptr()));
@@ -346,7 +349,7 @@ impl Y16 {
 
     /// Per lane, entry `index` of an eight-entry table (the low three bits of each index).
     #[inline(always)]
-    pub fn permute8(table: &[f32; W], index: &V16) -> Y16 {
+    pub unsafe fn permute8(table: &[f32; W], index: &V16) -> Y16 {
         // SAFETY: as above; the loads read within `table` and `index`.
         unsafe {
             let t = _mm256_loadu_ps(table.as_ptr());
@@ -385,7 +388,7 @@ impl Y8 {
     /// Per lane of sixteen, entry `index` of a sixteen-entry table (the low four bits of each index;
     /// four gathers, which stay inside the table).
     #[inline(always)]
-    pub fn permute(table: &[f64; L], index: &V16) -> D16 {
+    pub unsafe fn permute(table: &[f64; L], index: &V16) -> D16 {
         let mut r = D16([0.0; L]);
         // SAFETY: as above; every gathered index is below 16, within `table`.
         unsafe {
@@ -404,7 +407,7 @@ impl Y8 {
     /// index): per four lanes, the two 32-bit words of entry k & 3 from each half of the table by
     /// one permutation, and a blend on bit 2.
     #[inline(always)]
-    pub fn permute8(table: &[f64; W], index: &V16) -> D16 {
+    pub unsafe fn permute8(table: &[f64; W], index: &V16) -> D16 {
         let mut r = D16([0.0; L]);
         // SAFETY: as above; the loads and stores stay within `table`, `index` and `r`.
         unsafe {
@@ -597,7 +600,7 @@ mod tests {
         assert_eq!(ya.lt(yb).to_flags(), a.lt(b));
         assert_eq!((!ya.le(yb) | ya.eq(yb)).to_flags(), !a.le(b) | a.eq(b));
         assert_eq!(ya.lt(yb).bits(), a.lt(b).bits());
-        assert_eq!(bits(Y16::permute(&table, &index).store()), bits(S16(index.0.map(|i| table[i as usize]))));
+        assert_eq!(bits(unsafe { Y16::permute(&table, &index) }.store()), bits(S16(index.0.map(|i| table[i as usize]))));
         let [lo, hi] = ya.widen();
         assert_eq!(wide_bits(D16::from_halves(lo.store(), hi.store())), wide_bits(D16::widen(a)));
         assert_eq!(bits(Y16::narrow(lo, hi).store()), bits(D16::widen(a).narrow()));
@@ -605,12 +608,12 @@ mod tests {
         let [mlo, mhi] = m.halves();
         assert_eq!([mlo.to_flags(), mhi.to_flags()], [a.lt(b).half(0), a.lt(b).half(1)]);
         assert_eq!(YMask16::join(mlo, mhi).to_flags(), a.lt(b));
-        assert_eq!(wide_bits(Y8::permute(&wide, &index)), wide_bits(D16(index.0.map(|i| wide[i as usize]))));
+        assert_eq!(wide_bits(unsafe { Y8::permute(&wide, &index) }), wide_bits(D16(index.0.map(|i| wide[i as usize]))));
         let index8 = V16(index.0.map(|i| i % 8));
         let (table8, wide8): ([f32; W], [f64; W]) = (std::array::from_fn(|i| table[i]), std::array::from_fn(|i| wide[i]));
-        assert_eq!(bits(Y16::permute8(&table8, &index8).store()), bits(S16(index8.0.map(|i| table8[i as usize]))));
-        assert_eq!(wide_bits(Y8::permute8(&wide8, &index8)), wide_bits(D16(index8.0.map(|i| wide8[i as usize]))));
-        let r = Y16::from_bits((ya.to_bits() << 3) | (yb.to_bits() >> 5) & Y16::bits_splat(0xffff));
-        assert_eq!(bits(r.store()), bits(S16::from_bits((a.to_bits() << 3) | (b.to_bits() >> 5) & S16::bits_splat(0xffff))));
+        assert_eq!(bits(unsafe { Y16::permute8(&table8, &index8) }.store()), bits(S16(index8.0.map(|i| table8[i as usize]))));
+        assert_eq!(wide_bits(unsafe { Y8::permute8(&wide8, &index8) }), wide_bits(D16(index8.0.map(|i| wide8[i as usize]))));
+        let r = Y16::from_bits((ya.to_bits() << 3) | (yb.to_bits() >> 5) & ya.bits_splat(0xffff));
+        assert_eq!(bits(r.store()), bits(S16::from_bits((a.to_bits() << 3) | (b.to_bits() >> 5) & a.bits_splat(0xffff))));
     }
 }

@@ -8,10 +8,12 @@
 //! ÷, √, fused multiply-add, ordered comparisons, blends, integer bit moves), so the shared
 //! formulas give the same bits with either type.
 //!
-//! Safety: every method executes AVX-512F/DQ instructions, so these types may only be used where
-//! the processor has them. The module is private to the crate and its only user is lanes.rs's
-//! register kernels, `unsafe` and called only by the AVX-512 tracer, after run-time detection;
-//! `load`, the way in from the array forms, is `unsafe` to mark that contract.
+//! Safety: every method executes AVX-512F/DQ instructions. A value of these types is the proof that
+//! the processor has them: the only ways to make one from nothing (`load`, `from_flags`, the
+//! permutations) are `unsafe` functions whose contract is that instruction set, and every safe
+//! method takes a value of the types (`Real::splat` and `Real::bits_splat` included, which take
+//! `self` as that witness). So no safe call can execute an instruction the processor lacks. The
+//! only callers are lanes.rs's register kernels, run by the AVX-512 tracer after run-time detection.
 
 use std::arch::x86_64::*;
 use std::ops::{Add, BitAnd, BitOr, Div, Mul, Neg, Not, Shl, Shr, Sub};
@@ -64,7 +66,7 @@ macro_rules! register {
         impl $mask {
             /// The flags of `m` (the sign bit of each lane, all ones or zero).
             #[inline(always)]
-            pub fn from_flags(m: $flags) -> $mask {
+            pub unsafe fn from_flags(m: $flags) -> $mask {
                 // SAFETY: as below.
                 $mask(unsafe { $movepi(_mm512_loadu_si512(m.0.as_ptr().cast())) })
             }
@@ -189,13 +191,13 @@ macro_rules! register {
             type Mask = $mask;
             type Bits = $bits;
             #[inline(always)]
-            fn splat(x: f64) -> $z {
-                // SAFETY: as above.
+            fn splat(self, x: f64) -> $z {
+                // SAFETY: `self` exists, so the processor has the instruction set (module docs).
                 $z(unsafe { $set1(x as $elem) })
             }
             #[inline(always)]
-            fn bits_splat(x: u64) -> $bits {
-                // SAFETY: as above.
+            fn bits_splat(self, x: u64) -> $bits {
+                // SAFETY: `self` exists, so the processor has the instruction set (module docs).
                 $bits(unsafe { $iset1(x as $ielem as _) })
             }
             #[inline(always)]
@@ -275,14 +277,14 @@ register!(Z16, ZBits16, ZMask16, u16, __m512, __m512i, f32, u32, S16, N16, SINGL
 impl Z16 {
     /// Per lane, entry `index` of a sixteen-entry table.
     #[inline(always)]
-    pub fn permute(table: &[f32; L], index: &V16) -> Z16 {
+    pub unsafe fn permute(table: &[f32; L], index: &V16) -> Z16 {
         // SAFETY: as above.
         unsafe { Z16(_mm512_permutexvar_ps(_mm512_loadu_si512(index.0.as_ptr().cast()), _mm512_loadu_ps(table.as_ptr()))) }
     }
 
     /// Per lane, entry `index` of an eight-entry table (indices below 8).
     #[inline(always)]
-    pub fn permute8(table: &[f32; W], index: &V16) -> Z16 {
+    pub unsafe fn permute8(table: &[f32; W], index: &V16) -> Z16 {
         // SAFETY: as above (the table zero-extended to sixteen entries).
         unsafe { Z16(_mm512_permutexvar_ps(_mm512_loadu_si512(index.0.as_ptr().cast()), _mm512_zextps256_ps512(_mm256_loadu_ps(table.as_ptr())))) }
     }
@@ -305,7 +307,7 @@ impl Z16 {
 impl Z8 {
     /// Per lane of sixteen, entry `index` of a sixteen-entry table.
     #[inline(always)]
-    pub fn permute(table: &[f64; L], index: &V16) -> D16 {
+    pub unsafe fn permute(table: &[f64; L], index: &V16) -> D16 {
         // SAFETY: as above. The low four bits of each index pick one of the two halves' entries.
         unsafe {
             let (lo, hi) = (_mm512_loadu_pd(table.as_ptr()), _mm512_loadu_pd(table[W..].as_ptr()));
@@ -317,7 +319,7 @@ impl Z8 {
 
     /// Per lane of sixteen, entry `index` of an eight-entry table (the low three bits of each index).
     #[inline(always)]
-    pub fn permute8(table: &[f64; W], index: &V16) -> D16 {
+    pub unsafe fn permute8(table: &[f64; W], index: &V16) -> D16 {
         // SAFETY: as above.
         unsafe {
             let t = _mm512_loadu_pd(table.as_ptr());

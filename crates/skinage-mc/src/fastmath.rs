@@ -42,7 +42,7 @@ fn series<R: Real>(x: R, d: &[f64]) -> R {
     debug_assert!(n <= 16);
     // Ascending coefficients, then pairs level by level; written out without loops (every index
     // and test is a constant), so that no compiler unrolling heuristic decides the code.
-    let mut t = [R::splat(0.0); 16];
+    let mut t = [x.splat(0.0); 16];
     macro_rules! level {
         ($len:expr, $xp:expr, $($i:literal)*) => {
             $(
@@ -55,7 +55,7 @@ fn series<R: Real>(x: R, d: &[f64]) -> R {
         };
     }
     macro_rules! load {
-        ($($k:literal)*) => { $( if $k < n { t[$k] = R::splat(1.0 / d[n - 1 - $k]); } )* };
+        ($($k:literal)*) => { $( if $k < n { t[$k] = x.splat(1.0 / d[n - 1 - $k]); } )* };
     }
     load!(0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15);
     let x2 = x * x;
@@ -73,8 +73,8 @@ fn series<R: Real>(x: R, d: &[f64]) -> R {
 #[inline(always)]
 fn round_split<R: Real>(v: R) -> (R, R::Bits) {
     let f = &R::FORMAT;
-    let t = v + R::splat(f.rounder);
-    (t - R::splat(f.rounder), t.to_bits() & R::bits_splat((1 << (f.mant_bits - 1)) - 1))
+    let t = v + v.splat(f.rounder);
+    (t - v.splat(f.rounder), t.to_bits() & v.bits_splat((1 << (f.mant_bits - 1)) - 1))
 }
 
 /// e^(−x) = 2^(−k)·(1 + m) for x ≥ 0 below the underflow limit: k = round(x/ln 2), r = k ln 2 − x
@@ -83,20 +83,20 @@ fn round_split<R: Real>(v: R) -> (R, R::Bits) {
 #[inline(always)]
 fn exp_parts<R: Real>(x: R) -> (R, R, R::Mask, R::Mask) {
     let f = &R::FORMAT;
-    let limit = R::splat(f.exp_neg_max);
+    let limit = x.splat(f.exp_neg_max);
     let xc = x.min(limit);
-    let (k, k_bits) = round_split(xc * R::splat(std::f64::consts::LOG2_E));
-    let r = (k * R::splat(f.ln2_hi) - xc) + k * R::splat(f.ln2_lo);
+    let (k, k_bits) = round_split(xc * x.splat(std::f64::consts::LOG2_E));
+    let r = (k * x.splat(f.ln2_hi) - xc) + k * x.splat(f.ln2_lo);
     let m = r * series(r, lowest(&EXPM1_SERIES, f.exp_terms));
-    let scale = R::from_bits((R::bits_sub(R::bits_splat(f.bias), k_bits) & R::bits_splat(f.exp_mask)) << f.mant_bits);
-    (scale, m, k.eq(R::splat(0.0)), limit.lt(x))
+    let scale = R::from_bits((R::bits_sub(x.bits_splat(f.bias), k_bits) & x.bits_splat(f.exp_mask)) << f.mant_bits);
+    (scale, m, k.eq(x.splat(0.0)), limit.lt(x))
 }
 
 /// 1 − e^(−x) for x ≥ 0, to a few ulp also for tiny x (where it is −m, no cancellation).
 #[inline(always)]
 pub fn one_minus_exp_neg<R: Real>(x: R) -> R {
     let (scale, m, k_zero, beyond) = exp_parts(x);
-    let one = R::splat(1.0);
+    let one = x.splat(1.0);
     R::select(beyond, one, R::select(k_zero, -m, one - scale * (one + m)))
 }
 
@@ -107,14 +107,14 @@ pub fn ln<R: Real>(x: R) -> R {
     let f = &R::FORMAT;
     let bits = x.to_bits();
     // The biased exponent as an exact real (bit trick: no integer-to-float conversion).
-    let biased = R::from_bits((bits >> f.mant_bits) | R::bits_splat(f.two_pow_mant_bits)) - R::splat(f.two_pow_mant);
-    let m1 = R::from_bits((bits & R::bits_splat(f.mant_mask)) | R::bits_splat(f.one_bits)); // [1, 2)
-    let big = R::splat(std::f64::consts::SQRT_2).lt(m1);
-    let m = R::select(big, R::splat(0.5) * m1, m1);
-    let e = biased - R::splat(f.bias as f64) + R::select(big, R::splat(1.0), R::splat(0.0));
-    let s = (m - R::splat(1.0)) / (m + R::splat(1.0));
+    let biased = R::from_bits((bits >> f.mant_bits) | x.bits_splat(f.two_pow_mant_bits)) - x.splat(f.two_pow_mant);
+    let m1 = R::from_bits((bits & x.bits_splat(f.mant_mask)) | x.bits_splat(f.one_bits)); // [1, 2)
+    let big = x.splat(std::f64::consts::SQRT_2).lt(m1);
+    let m = R::select(big, x.splat(0.5) * m1, m1);
+    let e = biased - x.splat(f.bias as f64) + R::select(big, x.splat(1.0), x.splat(0.0));
+    let s = (m - x.splat(1.0)) / (m + x.splat(1.0));
     let p = series(s * s, lowest(&ATANH_SERIES, f.atanh_terms));
-    e * R::splat(f.ln2_hi) + (R::splat(2.0) * s * p + e * R::splat(f.ln2_lo))
+    e * x.splat(f.ln2_hi) + (x.splat(2.0) * s * p + e * x.splat(f.ln2_lo))
 }
 
 /// Lower end of the range of y where [`ln_1p_near_zero`] applies: 1 + y ≥ √½.
@@ -124,15 +124,15 @@ pub const LN_1P_NEAR_ZERO_MIN: f64 = std::f64::consts::FRAC_1_SQRT_2 - 1.0;
 /// cancellation for tiny |y|), by the series of [`ln`] [AS64 4.1.27].
 #[inline(always)]
 pub fn ln_1p_near_zero<R: Real>(y: R) -> R {
-    let s = y / (R::splat(2.0) + y);
-    R::splat(2.0) * s * series(s * s, lowest(&ATANH_SERIES, R::FORMAT.atanh_terms))
+    let s = y / (y.splat(2.0) + y);
+    y.splat(2.0) * s * series(s * s, lowest(&ATANH_SERIES, R::FORMAT.atanh_terms))
 }
 
 /// ln(1 + y) for y in (−1, 0]: [`ln_1p_near_zero`] where it applies, else ln of 1 + y (which is
 /// then far from 1, so forming it loses nothing).
 #[inline(always)]
 pub fn ln_1p<R: Real>(y: R) -> R {
-    R::select(R::splat(LN_1P_NEAR_ZERO_MIN).le(y), ln_1p_near_zero(y), ln(R::splat(1.0) + y))
+    R::select(y.splat(LN_1P_NEAR_ZERO_MIN).le(y), ln_1p_near_zero(y), ln(y.splat(1.0) + y))
 }
 
 /// (sin θ, cos θ) for any |θ| < 2^50: θ in quarter turns, 2θ/π, by [`cos_sin_quarters`]; the
@@ -140,7 +140,7 @@ pub fn ln_1p<R: Real>(y: R) -> R {
 #[inline(always)]
 pub fn sin_cos<R: Real>(theta: R) -> (R, R) {
     let f = &R::FORMAT;
-    let (c, s) = cos_sin_quarters(theta * R::splat(std::f64::consts::FRAC_2_PI), f.sin_terms, f.cos_terms);
+    let (c, s) = cos_sin_quarters(theta * theta.splat(std::f64::consts::FRAC_2_PI), f.sin_terms, f.cos_terms);
     (s, c)
 }
 
@@ -154,7 +154,7 @@ const COARSE_TERMS: (usize, usize) = (6, 6);
 #[inline(always)]
 pub fn sin_cos_coarse<R: Real>(theta: R) -> (R, R) {
     let f = &R::FORMAT;
-    let (c, s) = cos_sin_quarters(theta * R::splat(std::f64::consts::FRAC_2_PI), COARSE_TERMS.0.min(f.sin_terms), COARSE_TERMS.1.min(f.cos_terms));
+    let (c, s) = cos_sin_quarters(theta * theta.splat(std::f64::consts::FRAC_2_PI), COARSE_TERMS.0.min(f.sin_terms), COARSE_TERMS.1.min(f.cos_terms));
     (s, c)
 }
 
@@ -162,7 +162,7 @@ pub fn sin_cos_coarse<R: Real>(theta: R) -> (R, R) {
 #[inline(always)]
 pub fn cos_sin_turn<R: Real>(xi: R) -> (R, R) {
     let f = &R::FORMAT;
-    cos_sin_quarters(R::splat(4.0) * xi, f.sin_terms, f.cos_terms)
+    cos_sin_quarters(xi.splat(4.0) * xi, f.sin_terms, f.cos_terms)
 }
 
 /// (cos vπ/2, sin vπ/2) for |v| < 2^(p−2) (p the mantissa bits): v = q + r with integer q and
@@ -172,13 +172,13 @@ pub fn cos_sin_turn<R: Real>(xi: R) -> (R, R) {
 #[inline(always)]
 fn cos_sin_quarters<R: Real>(v: R, sin_terms: usize, cos_terms: usize) -> (R, R) {
     let (q, q_bits) = round_split(v);
-    let theta = (v - q) * R::splat(std::f64::consts::FRAC_PI_2);
+    let theta = (v - q) * v.splat(std::f64::consts::FRAC_PI_2);
     let t2 = theta * theta;
     let s = (theta * t2).mul_add(series(t2, lowest(&SIN_SERIES, sin_terms)), theta);
-    let c = (-t2).mul_add(series(t2, lowest(&COS_SERIES, cos_terms)), R::splat(1.0));
+    let c = (-t2).mul_add(series(t2, lowest(&COS_SERIES, cos_terms)), v.splat(1.0));
     // Quarter turns: q odd maps (c, s) to (−s, c); q = 2 or 3 (mod 4) negates both.
-    let odd = R::bits_eq(q_bits & R::bits_splat(1), R::bits_splat(1));
-    let half = R::bits_eq(q_bits & R::bits_splat(2), R::bits_splat(2));
+    let odd = R::bits_eq(q_bits & v.bits_splat(1), v.bits_splat(1));
+    let half = R::bits_eq(q_bits & v.bits_splat(2), v.bits_splat(2));
     let (a, b) = (R::select(odd, -s, c), R::select(odd, c, s));
     (R::select(half, -a, a), R::select(half, -b, b))
 }

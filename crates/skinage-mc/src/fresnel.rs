@@ -35,7 +35,7 @@ pub fn reflectance_normal(n_i: f64, n_t: f64) -> f64 {
 /// (`F8`) alike.
 #[inline(always)]
 pub fn reflectance_cos<R: Real>(eta: R, cos_i: R) -> (R, R) {
-    let (zero, one) = (R::splat(0.0), R::splat(1.0));
+    let (zero, one) = (eta.splat(0.0), eta.splat(1.0));
     let cos_i = cos_i.max(zero).min(one);
     let sin2_t = eta * eta * (one - cos_i * cos_i);
     let cos_t = (one - sin2_t).max(zero).sqrt();
@@ -43,7 +43,7 @@ pub fn reflectance_cos<R: Real>(eta: R, cos_i: R) -> (R, R) {
     // d = cos θi (the formulas above divided by n_t); R = (r_s² + r_p²)/2 over one denominator.
     let (a, b, c, d) = (eta * cos_i, cos_t, eta * cos_t, cos_i);
     let (sp, sm, tp, tm) = (a + b, a - b, c + d, c - d);
-    let r = ((sm * sm * tp * tp + tm * tm * sp * sp) / (R::splat(2.0) * sp * sp * tp * tp)).min(one); // rounding may pass 1
+    let r = ((sm * sm * tp * tp + tm * tm * sp * sp) / (eta.splat(2.0) * sp * sp * tp * tp)).min(one); // rounding may pass 1
     let matched = eta.eq(one);
     let total = one.le(sin2_t);
     (R::select(matched, zero, R::select(total, one, r)), R::select(matched, cos_i, R::select(total, zero, cos_t)))

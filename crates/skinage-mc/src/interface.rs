@@ -159,7 +159,7 @@ impl<R: Real> Sheet<R> {
     /// stopping at its own crossing or the end of its part of the band.
     #[inline(always)]
     pub fn first_crossing(&self, p: [R; 3], u: [R; 3], sigma: R, t_max: R, search: R::Mask, max_iterations: usize) -> Search<R> {
-        let c = R::splat;
+        let c = |v: f64| sigma.splat(v);
         let (z_lo, z_hi) = (self.z_mean - self.amplitude, self.z_mean + self.amplitude);
         // The part of the ray inside the band [z̄ − A, z̄ + A]; a horizontal ray inside it needs a
         // finite t_max (else it can never be decided and the caller treats the packet as lost).
@@ -214,10 +214,10 @@ impl<R: Real> Sheet<R> {
     #[inline(always)]
     pub fn normal_from_trig(&self, [sp, cp, sq, cq]: [R; 4], u: [R; 3]) -> ([R; 3], R) {
         let (gx, gy) = (self.amplitude * self.kx * cp * sq, self.amplitude * self.ky * sp * cq);
-        let inv = R::splat(1.0) / (R::splat(1.0) + gx * gx + gy * gy).sqrt();
+        let inv = sp.splat(1.0) / (sp.splat(1.0) + gx * gx + gy * gy).sqrt();
         let n = [-gx * inv, -gy * inv, inv];
         let cos_n = n[0] * u[0] + n[1] * u[1] + n[2] * u[2];
-        let flip = cos_n.lt(R::splat(0.0));
+        let flip = cos_n.lt(sp.splat(0.0));
         ([R::select(flip, -n[0], n[0]), R::select(flip, -n[1], n[1]), R::select(flip, -n[2], n[2])], cos_n.abs())
     }
 }
@@ -230,9 +230,9 @@ impl<R: Real> Sheet<R> {
 /// advance.
 #[inline(always)]
 fn safe_advance<R: Real>(h: R, dh: R, m: R) -> R {
-    let disc = dh.mul_add(dh, R::splat(2.0) * m * h).sqrt();
-    let away = R::splat(0.0).lt(dh);
-    R::select(away, dh + disc, R::splat(2.0) * h) / R::select(away, m, disc - dh)
+    let disc = dh.mul_add(dh, h.splat(2.0) * m * h).sqrt();
+    let away = h.splat(0.0).lt(dh);
+    R::select(away, dh + disc, h.splat(2.0) * h) / R::select(away, m, disc - dh)
 }
 
 #[cfg(test)]

@@ -692,7 +692,7 @@ struct Path<R: Real> {
 /// [`Path`] of every lane (each holds its free path: drawn at launch and after each scattering).
 #[inline(always)]
 unsafe fn k_path<K: Kernel>(l: &Lanes) -> Path<K::R> {
-    let c = K::R::splat;
+    let c = |x: f64| unsafe { K::splat(x) };
     let inf = c(f64::INFINITY);
     let t = &l.table;
     let uz = K::load(&l.u[2]);
@@ -756,7 +756,7 @@ unsafe fn k_leave<K: Kernel>(l: &Lanes, mut path: Path<K::R>) -> Path<K::R> {
 /// its terms) is taken off it where it must be positive. A NaN clears nothing.
 #[inline(always)]
 unsafe fn k_leaving<K: Kernel>(l: &Lanes, sheet: &Sheet<f64>, z0: K::R, uz: K::R, s: K::R, top: Flags<K>) -> Flags<K> {
-    let c = K::R::splat;
+    let c = |x: f64| unsafe { K::splat(x) };
     let (a, kx, ky, z_mean) = (c(sheet.amplitude), c(sheet.kx), c(sheet.ky), c(sheet.z_mean));
     let (ux, uy) = (K::load(&l.u[0]), K::load(&l.u[1]));
     let (gx, gy) = (K::load(&l.sheet_slope[0]), K::load(&l.sheet_slope[1]));
@@ -780,7 +780,7 @@ unsafe fn k_leaving<K: Kernel>(l: &Lanes, sheet: &Sheet<f64>, z0: K::R, uz: K::R
 /// bottom surfaces are sinusoids.
 #[inline(always)]
 unsafe fn k_surfaces<K: Kernel>(l: &Lanes) -> (D16, D16, Flags<K>, Flags<K>) {
-    let (t, c) = (&l.table, K::R::splat);
+    let (t, c) = (&l.table, |x: f64| unsafe { K::splat(x) });
     let (z_top, z_bot) = (K::lookup_wide(&t.z_top, &l.layer), K::lookup_wide(&t.z_bot, &l.layer));
     (z_top, z_bot, c(0.5).lt(K::lookup(&t.top_sinusoid, &l.layer)), c(0.5).lt(K::lookup(&t.bot_sinusoid, &l.layer)))
 }
@@ -797,7 +797,7 @@ unsafe fn k_path_of<K: Kernel>(l: &Lanes, step: &[S16; 4]) -> Path<K::R> {
 /// queue, what the search found; a search that did not settle, or a step without end, goes scalar.
 #[inline(always)]
 unsafe fn k_geometry<K: Kernel>(l: &Lanes, path: &Path<K::R>) -> Geometry {
-    let c = K::R::splat;
+    let c = |x: f64| unsafe { K::splat(x) };
     let inf = c(f64::INFINITY);
     let (fp, to_scatter, to_top, to_bot, top_sin, bot_sin) = (path.fp, path.to_scatter, path.to_top, path.to_bot, path.top_sin, path.bot_sin);
     let searched = K::mask(l.searched);
@@ -822,7 +822,7 @@ unsafe fn k_geometry<K: Kernel>(l: &Lanes, path: &Path<K::R>) -> Geometry {
         (hit_top, hit_bot, d, sinusoid) = nearest(to_top, to_bot, to_scatter, top_sin, bot_sin);
         d_wide = K::widen(d);
         normal = None;
-        open = K::R::splat(1.0).lt(K::R::splat(0.0)); // no lane
+        open = K::splat(1.0).lt(K::splat(0.0)); // no lane
     }
     let scalar = open | d.eq(inf);
     let plane = K::select_wide(hit_top, &path.z_top, &path.z_bot);
@@ -911,7 +911,7 @@ unsafe fn k_absorb<K: Kernel>(l: &Lanes, d: &S16, xi_site: &S16) -> Absorption {
     // t = −ln(1 − ξ(1 − e^(−μa d)))/μa; when every lane's argument is near 1 (short or weakly
     // absorbing segments, the common case) the cheaper near-zero form serves all lanes.
     let y = -K::load(xi_site) * one_minus_att;
-    let near = K::R::splat(LN_1P_NEAR_ZERO_MIN).le(y);
+    let near = K::splat(LN_1P_NEAR_ZERO_MIN).le(y);
     let ln_arg = if K::R::all(near) { ln_1p_near_zero(y) } else { ln_1p(y) };
     let t = (-ln_arg * K::lookup(&l.table.inv_mu_a, &l.layer)).min(d); // μa = 0: y = 0 and t = 0
     let dw = l.w * K::widen(one_minus_att);
@@ -924,7 +924,7 @@ unsafe fn k_absorb<K: Kernel>(l: &Lanes, d: &S16, xi_site: &S16) -> Absorption {
 /// uniform on the sphere; along ±z: the lab frame.
 #[inline(always)]
 unsafe fn k_spin<K: Kernel>(l: &Lanes, xi_cos: &S16, xi_azimuth: &S16) -> [S16; 3] {
-    let c = K::R::splat;
+    let c = |x: f64| unsafe { K::splat(x) };
     let (g, xi_cos, [ux, uy, uz]) = (K::lookup(&l.table.g, &l.layer), K::load(xi_cos), [K::load(&l.u[0]), K::load(&l.u[1]), K::load(&l.u[2])]);
     let iso = g.abs().lt(c(G_ISOTROPIC));
     let tmp = (c(1.0) - g * g) / (c(1.0) - g + c(2.0) * g * xi_cos);
@@ -949,7 +949,7 @@ unsafe fn k_spin<K: Kernel>(l: &Lanes, xi_cos: &S16, xi_azimuth: &S16) -> [S16; 
 /// New direction after isotropic scattering: uniform on the sphere, cos θ = 2ξ − 1 (phase.rs).
 #[inline(always)]
 unsafe fn k_spin_isotropic<K: Kernel>(xi_cos: &S16, xi_azimuth: &S16) -> [S16; 3] {
-    let c = K::R::splat;
+    let c = |x: f64| unsafe { K::splat(x) };
     let ct = c(2.0) * K::load(xi_cos) - c(1.0);
     let st = (c(1.0) - ct * ct).max(c(0.0)).sqrt();
     let (cp, sp) = cos_sin_turn(K::load(xi_azimuth));
@@ -962,7 +962,7 @@ unsafe fn k_spin_isotropic<K: Kernel>(xi_cos: &S16, xi_azimuth: &S16) -> [S16; 3
 /// which for a plane is MCML's Snell in direction cosines) [BW99 §1.5.1].
 #[inline(always)]
 unsafe fn k_boundary<K: Kernel>(l: &Lanes, g: &Geometry, spun: &[S16; 3], xi_fresnel: &S16) -> Turn {
-    let c = K::R::splat;
+    let c = |x: f64| unsafe { K::splat(x) };
     let hit = K::mask(g.hit);
     if !K::R::any(hit) {
         // No lane reaches a surface: every lane scatters (the selects below would pick `spun`).
@@ -998,7 +998,7 @@ unsafe fn k_boundary<K: Kernel>(l: &Lanes, g: &Geometry, spun: &[S16; 3], xi_fre
 /// (selects: a scalar lane keeps its state and the free path drawn).
 #[inline(always)]
 unsafe fn k_commit<K: Kernel>(l: &mut Lanes, g: &Geometry, a: &Absorption, t: &Turn, xi_roulette: &S16, next_free_path: K::R) -> Outcome {
-    let c = K::R::splat;
+    let c = |x: f64| unsafe { K::splat(x) };
     let Roulette { weight_threshold, chance } = l.roulette;
     let w = a.w;
     let (transmit, up, hit, scalar) = (K::mask(t.transmit), K::mask(g.up), K::mask(g.hit), K::mask(g.scalar));
@@ -1116,7 +1116,7 @@ unsafe fn k_step<K: Kernel>(l: &mut Lanes, photons: u64, launched: &mut u64) -> 
     let xi = K::draw(&mut l.rng);
     // The free path after a scattering, s = −ln ξ' with ξ' = 1 − ξ in [2^−23, 1] (module docs):
     // finite always.
-    let next_free_path = -ln(K::R::splat(1.0) - K::load(&xi[0]));
+    let next_free_path = -ln(K::splat(1.0) - K::load(&xi[0]));
     let g = k_geometry::<K>(l, &path);
     let a = k_absorb::<K>(l, &g.d, &xi[1]);
     let spun = if l.isotropic { k_spin_isotropic::<K>(&xi[2], &xi[3]) } else { k_spin::<K>(l, &xi[2], &xi[3]) };
@@ -1157,6 +1157,11 @@ trait Kernel {
     /// The processor must have the instruction set the kernel uses.
     unsafe fn load(x: &S16) -> Self::R;
     unsafe fn store(x: Self::R) -> S16;
+    /// Every lane `x` (rounded to single precision).
+    #[inline(always)]
+    unsafe fn splat(x: f64) -> Self::R {
+        unsafe { Self::load(&S16::splat(x)) }
+    }
     unsafe fn mask(m: N16) -> <Self::R as Real>::Mask;
     unsafe fn flags(m: <Self::R as Real>::Mask) -> N16;
     /// The flags as the low 16 bits of an integer (lane i is bit i).
@@ -1271,7 +1276,7 @@ macro_rules! register_kernel {
             }
             #[inline(always)]
             unsafe fn mask(m: N16) -> $m16 {
-                $m16::from_flags(m)
+                unsafe { $m16::from_flags(m) }
             }
             #[inline(always)]
             unsafe fn flags(m: $m16) -> N16 {
@@ -1285,9 +1290,9 @@ macro_rules! register_kernel {
             unsafe fn lookup(table: &[f32], index: &V16) -> $z16 {
                 // Eight or sixteen entries: in-register permutation; more: element by element.
                 if let Ok(t) = <&[f32; W]>::try_from(table) {
-                    $z16::permute8(t, index)
+                    unsafe { $z16::permute8(t, index) }
                 } else if let Ok(t) = <&[f32; L]>::try_from(table) {
-                    $z16::permute(t, index)
+                    unsafe { $z16::permute(t, index) }
                 } else {
                     unsafe { $z16::load(&ArrayKernel::lookup(table, index)) }
                 }
@@ -1295,9 +1300,9 @@ macro_rules! register_kernel {
             #[inline(always)]
             unsafe fn lookup_wide(table: &[f64], index: &V16) -> D16 {
                 if let Ok(t) = <&[f64; W]>::try_from(table) {
-                    $z8::permute8(t, index)
+                    unsafe { $z8::permute8(t, index) }
                 } else if let Ok(t) = <&[f64; L]>::try_from(table) {
-                    $z8::permute(t, index)
+                    unsafe { $z8::permute(t, index) }
                 } else {
                     unsafe { ArrayKernel::lookup_wide(table, index) }
                 }
@@ -1326,7 +1331,7 @@ macro_rules! register_kernel {
             unsafe fn first_crossing(s: &Sheet<F8>, p: [F8; 3], u: [F8; 3], sigma: F8, t_max: F8, search: M8, iterations: usize) -> Search<F8> {
                 let z = |x: F8| unsafe { $z8::load(&x) };
                 let (p, u) = ([z(p[0]), z(p[1]), z(p[2])], [z(u[0]), z(u[1]), z(u[2])]);
-                let r = unsafe { Self::sheet(s) }.first_crossing(p, u, z(sigma), z(t_max), $m8::from_flags(search), iterations);
+                let r = unsafe { Self::sheet(s).first_crossing(p, u, z(sigma), z(t_max), $m8::from_flags(search), iterations) };
                 let trig = [r.trig[0].store(), r.trig[1].store(), r.trig[2].store(), r.trig[3].store()];
                 Search { t: r.t.store(), hit: r.hit.to_flags(), unresolved: r.unresolved.to_flags(), trig }
             }
@@ -1547,6 +1552,22 @@ mod tests {
         }
         let r = total.to_result(m.r_specular);
         [(r.r_diffuse, r.r_diffuse_stderr), (r.t_total, r.t_total_stderr), (r.a_total, r.a_total_stderr)]
+    }
+
+    /// Small enough for Miri (`cargo +nightly miri test -p skinage-mc --lib few_photons`), which
+    /// checks the portable and scalar paths for undefined behaviour: a few photons of the
+    /// corrugated skin stack with every tally on, through the portable lanes and the scalar tracer.
+    #[test]
+    fn few_photons_through_the_portable_and_scalar_tracers() {
+        let m = skin_with_junction();
+        let photons = if cfg!(miri) { 24 } else { 2000 };
+        for tracer in [crate::lanes::Tracer::Portable, crate::lanes::Tracer::Scalar] {
+            let mut t = Tally::new(GRID, m.n_layers(), true, true);
+            assert!(trace_batch_with(tracer, &m, ROULETTE, 9, 0, photons, &mut t, &AtomicBool::new(false)));
+            let r = t.to_result(m.r_specular);
+            let total = r.r_specular + r.r_diffuse + r.a_total + r.t_total - r.roulette_gain + r.lost_weight;
+            assert!((total - 1.0).abs() < 1e-9, "{tracer:?}: energy {total}");
+        }
     }
 
     #[test]

@@ -13,20 +13,6 @@
 //! (tally.rs) are folded in batch order and scaled to a [`RunResult`]. Absorption is applied
 //! along the path (photon.rs docs), so exit records allow exact re-weighting for other μa.
 
-// With AVX-512 enabled for the whole crate (e.g. RUSTFLAGS="-C target-cpu=native" on an AVX-512
-// processor), rustc 1.95 in the release profile (opt-level 3, fat LTO, one codegen unit) was seen
-// to miscompile the array-form interface search (the AVX2 and portable tracers, and before
-// avx512.rs also the AVX-512 one): Rd of the five-layer benchmark's corrugated skin stack came out 0.22-0.25
-// instead of 0.303, and building the tests that way crashed rustc (docs/transport.md). The engine
-// picks AVX-512 at run time anyway, so such builds are refused rather than trusted; the lanes.rs
-// test `every_instruction_set_gives_the_same_bits` is the check.
-#[cfg(all(target_arch = "x86_64", target_feature = "avx512f"))]
-compile_error!(
-    "skinage-mc must not be built with AVX-512 enabled crate-wide (such as -C target-cpu=native on an AVX-512 \
-     processor): that build was seen to give wrong corrugated-interface results. Build without it; the engine \
-     selects AVX-512 at run time (see docs/transport.md)."
-);
-
 #[cfg(target_arch = "x86_64")]
 mod avx2;
 #[cfg(target_arch = "x86_64")]

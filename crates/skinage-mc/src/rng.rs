@@ -87,7 +87,10 @@ pub fn next<T: Word>(s: &mut [T; 4]) -> T {
 #[inline(always)]
 pub fn unit<R: Real>(x: R::Bits) -> R {
     let f = &R::FORMAT;
-    R::from_bits((x >> (f.exp_mask.count_ones() + 1)) | R::bits_splat(f.one_bits)) - R::splat(1.0)
+    let mantissa = x >> (f.exp_mask.count_ones() + 1);
+    // A value of R (from the bits in hand) for the constants (simd.rs: `Real::splat`).
+    let like = R::from_bits(mantissa);
+    R::from_bits(mantissa | like.bits_splat(f.one_bits)) - like.splat(1.0)
 }
 
 /// The generator state of photon `photon` of a run seeded with `seed` (see the module docs).

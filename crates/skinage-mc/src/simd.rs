@@ -64,6 +64,12 @@ macro_rules! compare32 {
 }
 
 impl S16 {
+    /// Every lane `x` rounded to single precision.
+    #[inline(always)]
+    pub fn splat(x: f64) -> S16 {
+        S16([x as f32; L])
+    }
+
     /// Half `h` (lanes 8h..8h + 8) widened to f64 (exactly).
     #[inline(always)]
     pub fn half(self, h: usize) -> F8 {
@@ -337,6 +343,13 @@ impl U8 {
     }
 }
 
+impl F8 {
+    #[inline(always)]
+    pub fn splat(x: f64) -> F8 {
+        F8([x; W])
+    }
+}
+
 impl M8 {
     /// The flag of lane `i`.
     #[inline(always)]
@@ -419,8 +432,13 @@ pub trait Real: Copy + Add<Output = Self> + Sub<Output = Self> + Mul<Output = Se
     const FORMAT: Format;
     type Mask: Copy + BitAnd<Output = Self::Mask> + BitOr<Output = Self::Mask> + Not<Output = Self::Mask>;
     type Bits: Copy + BitAnd<Output = Self::Bits> + BitOr<Output = Self::Bits> + Shl<u32, Output = Self::Bits> + Shr<u32, Output = Self::Bits>;
-    fn splat(x: f64) -> Self;
-    fn bits_splat(x: u64) -> Self::Bits;
+    /// Every lane `x`, a value of `self`'s type (`self` itself is not read). The value in hand is
+    /// the witness that the type's operations can run: the register types (avx512.rs, avx2.rs)
+    /// can only be made by an `unsafe` constructor that requires their instruction set, so no safe
+    /// call can execute an instruction the processor lacks.
+    fn splat(self, x: f64) -> Self;
+    /// The bits `x` in every lane (as [`Real::splat`]).
+    fn bits_splat(self, x: u64) -> Self::Bits;
     fn to_bits(self) -> Self::Bits;
     fn from_bits(b: Self::Bits) -> Self;
     fn bits_sub(a: Self::Bits, b: Self::Bits) -> Self::Bits;
@@ -438,7 +456,7 @@ pub trait Real: Copy + Add<Output = Self> + Sub<Output = Self> + Mul<Output = Se
     fn any(m: Self::Mask) -> bool;
     #[inline(always)]
     fn abs(self) -> Self {
-        Self::select(self.lt(Self::splat(0.0)), -self, self)
+        Self::select(self.lt(self.splat(0.0)), -self, self)
     }
     /// The smaller of the two; `o` when either is NaN.
     #[inline(always)]
@@ -457,11 +475,11 @@ impl Real for f64 {
     type Mask = bool;
     type Bits = u64;
     #[inline(always)]
-    fn splat(x: f64) -> f64 {
+    fn splat(self, x: f64) -> f64 {
         x
     }
     #[inline(always)]
-    fn bits_splat(x: u64) -> u64 {
+    fn bits_splat(self, x: u64) -> u64 {
         x
     }
     #[inline(always)]
@@ -529,11 +547,11 @@ impl Real for F8 {
     type Mask = M8;
     type Bits = U8;
     #[inline(always)]
-    fn splat(x: f64) -> F8 {
-        F8([x; W])
+    fn splat(self, x: f64) -> F8 {
+        F8::splat(x)
     }
     #[inline(always)]
-    fn bits_splat(x: u64) -> U8 {
+    fn bits_splat(self, x: u64) -> U8 {
         U8([x; W])
     }
     #[inline(always)]
@@ -603,11 +621,11 @@ impl Real for f32 {
     type Mask = bool;
     type Bits = u32;
     #[inline(always)]
-    fn splat(x: f64) -> f32 {
+    fn splat(self, x: f64) -> f32 {
         x as f32
     }
     #[inline(always)]
-    fn bits_splat(x: u64) -> u32 {
+    fn bits_splat(self, x: u64) -> u32 {
         x as u32
     }
     #[inline(always)]
@@ -665,11 +683,11 @@ impl Real for S16 {
     type Mask = N16;
     type Bits = V16;
     #[inline(always)]
-    fn splat(x: f64) -> S16 {
-        S16([x as f32; L])
+    fn splat(self, x: f64) -> S16 {
+        S16::splat(x)
     }
     #[inline(always)]
-    fn bits_splat(x: u64) -> V16 {
+    fn bits_splat(self, x: u64) -> V16 {
         V16([x as u32; L])
     }
     #[inline(always)]

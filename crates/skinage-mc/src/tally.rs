@@ -7,11 +7,12 @@
 
 use std::f64::consts::PI;
 
-use crate::config::{Grid, MAX_BINS};
+use crate::config::{Grid, MAX_BINS, MAX_BINS_2D};
 use crate::result::{Exits, RunResult};
 use crate::simd::L;
 
 const _: () = assert!(MAX_BINS <= i32::MAX as usize, "bin indices are converted through i32");
+const _: () = assert!(MAX_BINS_2D <= u32::MAX as usize, "A(r, z) cells are indexed in u32");
 
 /// ⌊v⌋ for v ≥ 0, capped at `cap` (NaN gives 0; caps are grid sizes, at most `MAX_BINS`).
 #[inline(always)]
@@ -198,16 +199,36 @@ impl Tally {
     /// The depth-binned part of the deposits of the photon lanes in `lanes` (bit j for lane j):
     /// weight dw[j] at site[j] (x, y, z in mm), as [`Tally::deposit`] without the layer sum. The
     /// depth bins of all lanes are computed together (one vector operation each).
+    /// With the 2-D arrays, each lane's A(r, z) cell is computed with the depth bins, all lanes
+    /// together (the radii's square roots and both conversions as vector operations), and only the
+    /// two sums are added lane by lane: the same cells and the same order of additions as
+    /// [`Tally::deposit`].
     #[inline(always)]
     pub fn deposit_lanes(&mut self, lanes: u32, dw: &[f64; L], site: [&[f64; L]; 3]) {
         let (nz, inv_dz) = (self.grid.nz, self.inv_dz);
         let iz = site[2].map(|z| bin(z * inv_dz, nz));
         let mut rest = lanes;
+        if !self.record_2d {
+            while rest != 0 {
+                let j = rest.trailing_zeros() as usize;
+                rest &= rest - 1;
+                self.a_z[iz[j]] += dw[j];
+            }
+            return;
+        }
+        let (nr, inv_dr) = (self.grid.nr, self.inv_dr);
+        // ⌊r/dr⌋ capped at nr − 1 (as `deposit_in_bin`), times nz, plus the depth bin capped at
+        // nz − 1: below MAX_BINS_2D, so u32 arithmetic, which vectorises.
+        let cell: [u32; L] = std::array::from_fn(|j| {
+            let (x, y) = (site[0][j], site[1][j]);
+            let ir = bin((x * x + y * y).sqrt() * inv_dr, nr - 1) as u32;
+            ir * nz as u32 + (iz[j] as u32).min(nz as u32 - 1)
+        });
         while rest != 0 {
             let j = rest.trailing_zeros() as usize;
             rest &= rest - 1;
-            let (x, y) = (site[0][j], site[1][j]);
-            self.deposit_in_bin(iz[j], dw[j], || (x * x + y * y).sqrt());
+            self.a_z[iz[j]] += dw[j];
+            self.a_rz[cell[j] as usize] += dw[j];
         }
     }
 
