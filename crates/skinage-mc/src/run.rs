@@ -3,6 +3,7 @@
 //! the same bits at any thread count and any chunking of the batches.
 
 use std::sync::atomic::AtomicBool;
+use std::sync::Mutex;
 
 use rayon::prelude::*;
 
@@ -31,6 +32,8 @@ pub struct Accumulator {
     batches_done: u64,
     pool: Option<rayon::ThreadPool>,
     tracer: lanes::Tracer,
+    /// Tallies of folded batches, zeroed and reused by later ones (`Tally::reset`).
+    spare: Mutex<Vec<Tally>>,
 }
 
 impl Accumulator {
@@ -51,7 +54,7 @@ impl Accumulator {
             ),
         };
         let total = Tally::new(cfg.grid, medium.n_layers(), cfg.record_2d, cfg.record_exits);
-        Ok(Self { medium, cfg: cfg.clone(), total, batches_done: 0, pool, tracer })
+        Ok(Self { medium, cfg: cfg.clone(), total, batches_done: 0, pool, tracer, spare: Mutex::new(Vec::new()) })
     }
 
     /// Number of batches of the whole run: ⌈photons / BATCH_PHOTONS⌉.
@@ -86,7 +89,8 @@ impl Accumulator {
                 return Ok(false);
             };
             for t in tallies {
-                self.total.fold(t);
+                self.total.fold_ref(&t);
+                self.spare.lock().unwrap_or_else(|e| e.into_inner()).push(t);
             }
             self.batches_done = hi;
             k = hi;
@@ -114,7 +118,14 @@ impl Accumulator {
         let cfg = &self.cfg;
         let photons = BATCH_PHOTONS.min(cfg.photons - k * BATCH_PHOTONS);
         let roulette = Roulette { weight_threshold: cfg.weight_threshold, chance: cfg.roulette_chance };
-        let mut tally = Tally::new(cfg.grid, self.medium.n_layers(), cfg.record_2d, cfg.record_exits);
+        let spare = self.spare.lock().unwrap_or_else(|e| e.into_inner()).pop();
+        let mut tally = match spare {
+            Some(mut t) => {
+                t.reset();
+                t
+            }
+            None => Tally::new(cfg.grid, self.medium.n_layers(), cfg.record_2d, cfg.record_exits),
+        };
         lanes::trace_batch_with(self.tracer, &self.medium, roulette, cfg.seed, k * BATCH_PHOTONS, photons, &mut tally, stop).then_some(tally)
     }
 }

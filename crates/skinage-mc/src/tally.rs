@@ -306,9 +306,29 @@ impl Tally {
         ((cos_exit.clamp(0.0, 1.0).acos() * self.inv_da) as usize).min(self.grid.na - 1)
     }
 
+    /// Every sum back to zero, the arrays kept (a finished batch's tally is reused for a later
+    /// batch: no allocation, page faults or unmapping per batch, which with the 2-D arrays kept
+    /// two threads from scaling).
+    pub fn reset(&mut self) {
+        for v in [&mut self.a_layer, &mut self.a_z, &mut self.rd_r, &mut self.tt_r, &mut self.rd_a, &mut self.tt_a, &mut self.a_rz, &mut self.rd_ra, &mut self.tt_ra] {
+            v.fill(0.0);
+        }
+        self.photons = 0;
+        (self.reflected, self.transmitted, self.absorbed, self.roulette) = Default::default();
+        self.lost = 0.0;
+        if let Some(e) = self.exits.as_mut() {
+            *e = Exits::default();
+        }
+    }
+
     /// Adds the sums of a later batch. Folding batches in index order makes results independent
     /// of how batches were spread over threads.
     pub fn fold(&mut self, o: Tally) {
+        self.fold_ref(&o);
+    }
+
+    /// [`Tally::fold`] leaving `o` as it is (to be reset and reused).
+    pub fn fold_ref(&mut self, o: &Tally) {
         self.photons += o.photons;
         for (a, b) in [
             (&mut self.a_layer, &o.a_layer),
@@ -328,11 +348,11 @@ impl Tally {
         self.absorbed.fold(&o.absorbed);
         self.roulette.fold(&o.roulette);
         self.lost += o.lost;
-        if let (Some(e), Some(oe)) = (self.exits.as_mut(), o.exits) {
-            e.top.extend(oe.top);
-            e.radius_mm.extend(oe.radius_mm);
-            e.weight.extend(oe.weight);
-            e.path_mm.extend(oe.path_mm);
+        if let (Some(e), Some(oe)) = (self.exits.as_mut(), o.exits.as_ref()) {
+            e.top.extend_from_slice(&oe.top);
+            e.radius_mm.extend_from_slice(&oe.radius_mm);
+            e.weight.extend_from_slice(&oe.weight);
+            e.path_mm.extend_from_slice(&oe.path_mm);
         }
     }
 
@@ -389,5 +409,61 @@ impl Tally {
             lost_weight: self.lost / nf,
             exits: self.exits.clone(),
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn grid() -> Grid {
+        Grid { dz_mm: 0.01, nz: 7, dr_mm: 0.02, nr: 5, na: 3 }
+    }
+
+    /// Sites inside, on the edges of and beyond the grid (deeper, wider, negative z, NaN).
+    fn sites(k: usize) -> [[f64; L]; 3] {
+        let v = |j: usize, s: f64| ((j * 7 + k * 3) % 23) as f64 * s - 0.01;
+        let mut site = [std::array::from_fn(|j| v(j, 0.009)), std::array::from_fn(|j| v(j + 5, 0.004)), std::array::from_fn(|j| v(j + 11, 0.005))];
+        site[2][3] = f64::NAN;
+        site[0][4] = 1e9;
+        site[2][5] = 0.07; // exactly on the last depth edge
+        site
+    }
+
+    #[test]
+    fn lane_deposits_fill_the_cells_of_single_deposits() {
+        // The lanes' A(r, z) cells, computed for all lanes together, are those of `deposit`, and
+        // each cell receives the same additions in the same order: identical bits.
+        let (mut lanes, mut single) = (Tally::new(grid(), 1, true, false), Tally::new(grid(), 1, true, false));
+        for k in 0..40 {
+            let site = sites(k);
+            let dw: [f64; L] = std::array::from_fn(|j| 1.0 / (1 + j + k) as f64);
+            let mask = (0x9e37_79b9_u32.rotate_left(k as u32)) & 0xffff;
+            lanes.deposit_lanes(mask, &dw, [&site[0], &site[1], &site[2]]);
+            for j in (0..L).filter(|j| mask >> j & 1 == 1) {
+                let (x, y) = (site[0][j], site[1][j]);
+                single.deposit(0, dw[j], site[2][j], || (x * x + y * y).sqrt());
+            }
+        }
+        let bits = |v: &[f64]| v.iter().map(|x| x.to_bits()).collect::<Vec<_>>();
+        assert_eq!(bits(&lanes.a_rz), bits(&single.a_rz));
+        assert_eq!(bits(&lanes.a_z), bits(&single.a_z));
+        assert!(lanes.a_rz.iter().filter(|&&x| x > 0.0).count() > 10, "the sites cover many cells");
+    }
+
+    #[test]
+    fn a_reset_tally_equals_a_new_one() {
+        let mut t = Tally::new(grid(), 2, true, true);
+        let mut s = t.new_photon(2);
+        let site = sites(1);
+        t.deposit_lanes(0xffff, &[0.5; L], [&site[0], &site[1], &site[2]]);
+        t.absorb(&mut s, 1, 0.25, 0.02, || 0.01);
+        t.reflect(&mut s, 0.01, 0.0, 0.9, 0.1);
+        t.transmit(&mut s, 0.0, 0.03, 0.5, 0.1);
+        t.lose(0.01);
+        t.close_photon(&s);
+        t.reset();
+        let fresh = Tally::new(grid(), 2, true, true);
+        assert_eq!(format!("{t:?}"), format!("{fresh:?}"));
     }
 }
