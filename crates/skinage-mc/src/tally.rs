@@ -307,8 +307,7 @@ impl Tally {
     }
 
     /// Every sum back to zero, the arrays kept (a finished batch's tally is reused for a later
-    /// batch: no allocation, page faults or unmapping per batch, which with the 2-D arrays kept
-    /// two threads from scaling).
+    /// batch: no allocation, page faults or unmapping of the 2-D arrays per batch).
     pub fn reset(&mut self) {
         for v in [&mut self.a_layer, &mut self.a_z, &mut self.rd_r, &mut self.tt_r, &mut self.rd_a, &mut self.tt_a, &mut self.a_rz, &mut self.rd_ra, &mut self.tt_ra] {
             v.fill(0.0);
