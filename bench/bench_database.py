@@ -7,9 +7,11 @@ in process on every core. Both builds run in this one process, one after the oth
 stores (nothing kept): the reweighted build, then ``--no-reweight``. Required: reweighted >= 10x
 faster than direct; the limit, with nothing but the transport counted, is cells / groups (18x).
 
-Where the reweighted build's time goes is measured beside it: the reference runs alone (the same
-engine runs with exit records, timed on their own), the colour and fits of every cell (timed on the
-stored profiles), and the rest (reweighting the exits, planning, writing the store) by difference.
+Where the reweighted build's time goes is measured right after it, before the direct build: the
+reference runs alone (the same engine runs with exit records, timed on their own), the colour and
+fits of every cell (timed on the stored profiles), and the rest (reweighting the exits, planning,
+creating and writing the store) by difference. The parts are timed apart from the build, so on a
+shared host the difference carries the load's drift between them.
 
 Each run appends a dated record to ``bench/RESULTS.md`` (``results.py``); ``--no-record`` only prints.
 
@@ -91,14 +93,15 @@ def main() -> None:
         build(Path(tmp) / "reweighted.zarr", axes, settings)
         reweighted = time.perf_counter() - start
         print(f"reweighted: {reweighted:.1f} s")
+        references = reference_runs_s(axes, settings)  # right after, under the same load
+        fitting = fits_s(Path(tmp) / "reweighted.zarr")
         start = time.perf_counter()
         build(Path(tmp) / "direct.zarr", axes, dataclasses.replace(settings, reweight=False))
         direct = time.perf_counter() - start
         print(f"direct: {direct:.1f} s")
-        references = reference_runs_s(axes, settings)
-        fitting = fits_s(Path(tmp) / "reweighted.zarr")
     limit = cells / groups
     rest = reweighted - references - fitting
+    print(f"reference runs {references:.1f} s, fits {fitting:.1f} s, rest {rest:.1f} s")
     figures = [
         Figure("reweighted build, wall", reweighted, "s", "direct build (--no-reweight), same run", direct, False),
         Figure("speed-up reweighted over direct", direct / reweighted, "x", "required", REQUIRED),
