@@ -20,25 +20,12 @@ from skinage.cli.options import (
     SexOption,
     SiteOption,
     SkinTypeOption,
-    as_number,
     as_whole,
+    name_values,
 )
 from skinage.errors import SkinageValueError
 
 DECADES = (20.0, 30.0, 40.0, 50.0, 60.0, 70.0, 80.0)
-
-
-def _fixed(items: list[str] | None) -> dict[str, float]:
-    out: dict[str, float] = {}
-    for item in items or []:
-        name, sep, text = item.partition("=")
-        value = as_number(text)
-        if not sep or isinstance(value, str):
-            raise SkinageValueError("--fix", item, "NAME=VALUE with a number VALUE")
-        if name in out:
-            raise SkinageValueError("--fix", item, f"each name once ({name} is already given)")
-        out[name] = value
-    return out
 
 
 def _age_nodes(free: list[str], fixed: dict[str, float]) -> tuple[float, ...]:
@@ -109,7 +96,7 @@ def fit(
     if specular not in ("included", "excluded"):
         raise SkinageValueError("--specular", specular, "included or excluded")
     names = [p.strip() for p in free.split(",") if p.strip()]
-    fixed = _fixed(fix)
+    fixed = name_values("--fix", fix)
     for name in names:
         if name not in fitting.PARAMETERS:
             raise SkinageValueError("--free", free, "a comma list of " + ", ".join(fitting.PARAMETERS))

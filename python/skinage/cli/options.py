@@ -194,12 +194,19 @@ def subject_from_options(
     flags = {"melanin_fraction": melanin_fraction, "blood_fraction_pd": blood_fraction_pd,
              "blood_fraction_rd": blood_fraction_rd}
     values = {name: as_number(value) for name, value in flags.items() if value is not None}
-    for item in set_values or []:
+    values = name_values("--set", set_values, values)
+    return subject, Overrides.from_mapping(values), as_whole(layers)  # n_layers is checked by the model
+
+
+def name_values(flag: str, items: list[str] | None, given: dict[str, float] | None = None) -> dict[str, float]:
+    """``NAME=VALUE`` items of a repeatable flag as {name: number}, added to ``given``; each name once."""
+    values = dict(given or {})
+    for item in items or []:
         name, sep, text = item.partition("=")
         value = as_number(text)
         if not sep or isinstance(value, str):
-            raise SkinageValueError("--set", item, "NAME=VALUE with a number VALUE")
+            raise SkinageValueError(flag, item, "NAME=VALUE with a number VALUE")
         if name in values:
-            raise SkinageValueError("--set", item, f"each name once ({name} is already given)")
+            raise SkinageValueError(flag, item, f"each name once ({name} is already given)")
         values[name] = value
-    return subject, Overrides.from_mapping(values), as_whole(layers)  # n_layers is checked by the model
+    return values

@@ -288,6 +288,7 @@ def build(
         group = store.open_for_build(path, axes, settings)
         _remove_partials(path)
         done_mask = store.complete_mask(group)
+        writer = store.CellWriter(group)
         the_plan = _plan(axes, settings, done_mask)
         to_do = the_plan.cells - the_plan.complete
         done = [0]
@@ -298,7 +299,7 @@ def build(
                 if done_mask[index]:
                     continue  # complete already: never rewritten
                 with _signals_held():
-                    store.write_cell(group, index, cell_values)
+                    writer.write(index, cell_values)
                 done_mask[index] = True
                 done[0] += 1
                 if on_progress is not None:

@@ -124,44 +124,50 @@ def exit_tallies(
     leaves at most once, so the contributions x_i are independent across photons; the standard
     error of a mean over ``photons`` is sqrt((mean(x^2) - mean(x)^2) / (photons - 1)). The effective
     sample size is Kish's (sum x)^2 / sum x^2 [Kis65] over the photons' contributions to Rd.
+
+    The factors exp(-L . delta) are computed in single precision (five times faster than double, and
+    the largest share of a database build's own work): a relative error of at most |L . delta| 2^-23
+    in each weight, 1.2e-6 at an exponent of 10 (weights below e^-10 hardly count), against Monte Carlo
+    errors of 1e-3. Without reweighting (delta 0) the factor is exactly 1. Sums are in double precision.
     """
+    from scipy.sparse import csr_array
+
     delta = np.atleast_2d(np.asarray(delta_mu_a_per_mm, dtype=np.float64))
     # [Hay01]: w' = w exp(-L . delta mu_a), every variant at once (one matrix product)
-    weight = exits.weight[:, None] * np.exp(-(exits.path_mm @ delta.T))
+    factor = np.exp(-(exits.path_mm @ delta.T).astype(np.float32))
+    weight = exits.weight[:, None] * factor
     top = exits.top
-    w_top, r_top = weight[top], exits.radius_mm[top]
-
-    def mean_and_stderr(x: NDArray) -> tuple[NDArray, NDArray]:
-        mean = x.sum(axis=0) / photons
-        var = np.maximum(np.einsum("ij,ij->j", x, x) / photons - mean * mean, 0.0)
-        return mean, np.sqrt(var / (photons - 1))
-
-    rd, rd_se = mean_and_stderr(w_top)
-    tt, tt_se = mean_and_stderr(weight[~top])
+    n, nr, nb = top.size, grid.nr, len(BAND_EDGES_MM) - 1
+    ring = np.minimum((exits.radius_mm * (1.0 / grid.dr_mm)).astype(np.int64), nr)
+    band = np.searchsorted(np.asarray(BAND_EDGES_MM), exits.radius_mm, side="right") - 1
+    # One sparse product sums the weights of every ring, band and side at once: rows 0..nr the rings
+    # (nr: beyond the last), then the bands, then all of the top and all of the bottom.
+    idx = np.flatnonzero(top)
+    bottom = np.flatnonzero(~top)
+    cols = np.concatenate([idx, idx, idx, bottom])
+    rows = np.concatenate([ring[idx], nr + 1 + band[idx], np.full(idx.size, nr + 1 + nb), np.full(bottom.size, nr + 2 + nb)])
+    sums = csr_array((np.ones(cols.size), (rows, cols)), shape=(nr + 3 + nb, n)) @ weight
+    sq_rows = np.concatenate([band[idx], np.full(idx.size, nb), np.full(bottom.size, nb + 1)])
+    sq_cols = np.concatenate([idx, idx, bottom])
+    squares = csr_array((np.ones(sq_cols.size), (sq_rows, sq_cols)), shape=(nb + 2, n)) @ (weight * weight)
+    mean = sums[nr + 1 :] / photons  # bands, top, bottom
+    var = np.maximum(squares / photons - mean * mean, 0.0)
+    stderr = np.sqrt(var / (photons - 1))
+    rd, rd_se = mean[nb], stderr[nb]
     mean_square = rd_se**2 * (photons - 1) + rd * rd
     ess = np.divide(photons * rd * rd, mean_square, out=np.zeros_like(rd), where=mean_square > 0)
-    ring = np.minimum((r_top * (1.0 / grid.dr_mm)).astype(np.int64), grid.nr)
-    order = np.argsort(ring, kind="stable")
-    present, starts = np.unique(ring[order], return_index=True)
-    sums = np.zeros((grid.nr + 1, delta.shape[0]))
-    if present.size:
-        sums[present] = np.add.reduceat(w_top[order], starts, axis=0)
-    area = 2.0 * np.pi * (np.arange(grid.nr) + 0.5) * grid.dr_mm**2
-    band = np.searchsorted(np.asarray(BAND_EDGES_MM), r_top, side="right") - 1
-    bands = [mean_and_stderr(w_top[band == b]) for b in range(len(BAND_EDGES_MM) - 1)]
-    band_mean = np.stack([b[0] for b in bands], axis=1)
-    band_se = np.stack([b[1] for b in bands], axis=1)
+    area = 2.0 * np.pi * (np.arange(nr) + 0.5) * grid.dr_mm**2
     return [
         {
             "reflectance_diffuse": float(rd[v]),
             "reflectance_diffuse_stderr": float(rd_se[v]),
             "effective_sample_size": float(ess[v]),
-            "transmittance_total": float(tt[v]),
-            "transmittance_total_stderr": float(tt_se[v]),
-            "profile_spectral_per_mm2": sums[: grid.nr, v] / (photons * area),
-            "profile_spectral_beyond_radius_max": float(sums[grid.nr, v] / photons),
-            "reflectance_diffuse_band": band_mean[v],
-            "reflectance_diffuse_band_stderr": band_se[v],
+            "transmittance_total": float(mean[nb + 1, v]),
+            "transmittance_total_stderr": float(stderr[nb + 1, v]),
+            "profile_spectral_per_mm2": sums[:nr, v] / (photons * area),
+            "profile_spectral_beyond_radius_max": float(sums[nr, v] / photons),
+            "reflectance_diffuse_band": mean[:nb, v].copy(),
+            "reflectance_diffuse_band_stderr": stderr[:nb, v].copy(),
         }
         for v in range(delta.shape[0])
     ]

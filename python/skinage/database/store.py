@@ -6,7 +6,7 @@ Public objects
 - :data:`SCHEMA_VERSION`, :data:`VARIABLES`: the layout (names, dimensions, units, meanings).
 - :func:`create`: a new store for a build (metadata only; every cell absent).
 - :func:`open_for_build`: an existing store, checked to hold the same build; refuses otherwise.
-- :func:`write_cell`: one cell's arrays, its ``complete`` flag last.
+- :class:`CellWriter`: whole cells written into an open store, each one's ``complete`` flag last.
 - :func:`complete_mask`, :func:`read_attrs`: what a store holds.
 
 Layout (docs/database.md): dimensions skin_type, age, xi, sex, site (the cells) and wavelength,
@@ -33,7 +33,7 @@ from skinage.database.compute import BAND_EDGES_MM, Settings
 from skinage.errors import SkinageValueError
 from skinage.profiles import CHANNELS
 
-__all__ = ["SCHEMA_VERSION", "VARIABLES", "complete_mask", "create", "open_for_build", "read_attrs", "write_cell"]
+__all__ = ["SCHEMA_VERSION", "VARIABLES", "CellWriter", "complete_mask", "create", "open_for_build", "read_attrs"]
 
 SCHEMA_VERSION = 1  # raised when a variable is renamed, removed or changes meaning
 
@@ -190,29 +190,38 @@ def complete_mask(group) -> np.ndarray:
     return np.asarray(group["complete"][...], dtype=bool)
 
 
-def write_cell(group, index: tuple[int, ...], values: dict[str, object]) -> None:
+class CellWriter:
     """
-    One cell's variables at ``index`` along the cell axes, every chunk whole, ``complete`` last. The
-    chunks other than ``complete`` are written concurrently (zarr's asynchronous arrays), then the flag.
+    Writes whole cells into an open store (``zarr.Group``); its arrays are opened once (opening one
+    reads its metadata from disk).
     """
-    import asyncio
 
-    from zarr.core.sync import sync
+    def __init__(self, group) -> None:
+        self._arrays = {name: group[name]._async_array for name in VARIABLES}
 
-    writes = []
-    for name, (_dims, _units, _meaning, dtype) in VARIABLES.items():
-        if name == "complete":
-            continue
-        value = np.asarray(values[name], dtype=object if dtype == "str" else dtype)
-        array = group[name]
-        if value.shape != array.shape[len(AXES) :]:
-            raise ValueError(f"{name}: shape {value.shape}, the store holds {array.shape[len(AXES):]}")
-        writes.append(array._async_array.setitem(index, value))
+    def write(self, index: tuple[int, ...], values: dict[str, object]) -> None:
+        """
+        One cell's variables at ``index`` along the cell axes, every chunk whole, ``complete`` last.
+        The chunks other than ``complete`` are written concurrently (zarr's asynchronous arrays), then
+        the flag.
+        """
+        import asyncio
 
-    flag = group["complete"]._async_array
+        from zarr.core.sync import sync
 
-    async def chunks_then_flag() -> None:
-        await asyncio.gather(*writes)
-        await flag.setitem(index, True)
+        writes = []
+        for name, (_dims, _units, _meaning, dtype) in VARIABLES.items():
+            if name == "complete":
+                continue
+            value = np.asarray(values[name], dtype=object if dtype == "str" else dtype)
+            array = self._arrays[name]
+            if value.shape != array.shape[len(AXES) :]:
+                raise ValueError(f"{name}: shape {value.shape}, the store holds {array.shape[len(AXES):]}")
+            writes.append(array.setitem(index, value))
+        flag = self._arrays["complete"]
 
-    sync(chunks_then_flag())
+        async def chunks_then_flag() -> None:
+            await asyncio.gather(*writes)
+            await flag.setitem(index, True)
+
+        sync(chunks_then_flag())
