@@ -2,10 +2,10 @@
 Benchmark: the paper's database grid built by absorption reweighting against the same grid run directly.
 
 The grid of ``skinage database build``'s defaults (types I-VI x ages 20-80 every 10 years x xi 0, 0.5,
-1, female forearm: 126 cells in 7 scattering groups), 31 wavelengths x 1e5 photons, corrugated DEJ,
-in process on every core. Both builds run in this one process, one after the other, into temporary
+1, female forearm: 126 cells in 6 scattering groups, as ages 20 and 30 share their scattering), 31
+wavelengths x 1e5 photons, corrugated DEJ, in process on every core. Both builds run in this one process, one after the other, into temporary
 stores (nothing kept): the reweighted build, then ``--no-reweight``. Required: reweighted >= 10x
-faster than direct; the limit, with nothing but the transport counted, is cells / groups (18x).
+faster than direct; the limit, with nothing but the transport counted, is cells / groups (21x).
 
 Where the reweighted build's time goes is measured right after it, before the direct build: the
 reference runs alone (the same engine runs with exit records, timed on their own), the colour and
