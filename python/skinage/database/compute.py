@@ -39,6 +39,7 @@ References
 from __future__ import annotations
 
 import dataclasses
+import functools
 import hashlib
 import warnings
 from dataclasses import dataclass
@@ -47,7 +48,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from skinage import transport
-from skinage.biophysics import biophysics
+from skinage.biophysics import Biophysics, biophysics
 from skinage.colour import linear_srgb_to_hex
 from skinage.database.cells import Cell, derived_seed
 from skinage.optics import OpticalStack, optical_stack
@@ -81,9 +82,16 @@ class Group:
     cells: tuple[Cell, ...]
 
 
+@functools.lru_cache(maxsize=4096)
+def _cell_model(cell: Cell, n_layers: int, wavelength_nm: tuple[float, ...]) -> tuple[Biophysics, OpticalStack]:
+    """The model of ``cell``'s subject, kept for the plan and the group's computation (both are frozen)."""
+    bio = biophysics(cell.subject, None, n_layers)
+    return bio, optical_stack(bio, np.asarray(wavelength_nm))
+
+
 def cell_optics(cell: Cell, settings: Settings) -> OpticalStack:
     """The optical stack of ``cell``'s subject at the build's wavelengths."""
-    return optical_stack(biophysics(cell.subject, None, settings.n_layers), np.asarray(settings.wavelength_nm))
+    return _cell_model(cell, settings.n_layers, settings.wavelength_nm)[1]
 
 
 def scattering_key(optics: OpticalStack, settings: Settings) -> str:
@@ -196,8 +204,9 @@ def compute_group(group: Group, settings: Settings) -> list[dict[str, object]]:
 
 
 def _compute_group(group: Group, settings: Settings) -> list[dict[str, object]]:
-    bios = [biophysics(cell.subject, None, settings.n_layers) for cell in group.cells]
-    optics = [optical_stack(bio, np.asarray(settings.wavelength_nm)) for bio in bios]
+    models = [_cell_model(cell, settings.n_layers, settings.wavelength_nm) for cell in group.cells]
+    bios = [bio for bio, _ in models]
+    optics = [o for _, o in models]
     grid = tally_grid(optics[0], settings.radius_max_mm)
     corrugation = dej_corrugation(optics[0], settings.corrugated, derived_seed(settings.seed, "dej|" + group.key))
     mu_a = np.stack([[layer.mu_a_per_mm for layer in o.layers] for o in optics])  # (cells, layers, wavelengths)

@@ -120,7 +120,7 @@ def create(path: Path, axes: Axes, settings: Settings, layer_names: tuple[str, .
         shape = cell_shape + tuple(sizes[d] for d in dims)
         chunks = (1,) * len(AXES) + tuple(sizes[d] for d in dims)
         fill = {"f8": np.nan, "bool": False}.get(dtype, "")
-        data = da.full(shape, fill, dtype=object if dtype == "str" else dtype, chunks=chunks)
+        data = da.full(shape, fill, dtype=object if dtype == "str" else dtype, chunks=shape)  # one task: nothing is computed
         data_vars[name] = xr.Variable(AXES + dims, data, attrs={"units": units, "long_name": meaning})
         encoding[name] = {"chunks": chunks}
     edges = [e if np.isfinite(e) else np.inf for e in BAND_EDGES_MM]
