@@ -89,6 +89,8 @@ def test_colour_fit_is_wider_than_the_spectrum_fit_and_says_when_it_cannot_decid
                       ["melanin", "blood", "xi"], {"age": 30.0})
     assert set(four.undetermined) <= {"melanin", "blood", "xi"}
     assert all((four.stderr[n] is None) == (n in four.undetermined) for n in four.free)
+    # Either the data cannot separate them, or each is far less certain than from the spectrum.
+    assert four.undetermined or all(four.stderr[n] > spectral.stderr[n] for n in ("melanin", "blood"))
 
 
 def test_csv_reader_percent_sd_and_range(tmp_path):
