@@ -84,7 +84,7 @@ def test_colour_fit_is_wider_than_the_spectrum_fit_and_says_when_it_cannot_decid
                         {"age": 30.0, "xi": 0.5})
     for name in ("melanin", "blood"):
         assert colour.stderr[name] > spectral.stderr[name]
-    # Three colour coordinates cannot determine four parameters: none is given a precision.
+    # Three colour coordinates against three parameters whose colour effects are nearly parallel.
     four = fit_colour(models[30.0], lab_of(measured.reflectance, measured.wavelength_nm),
                       ["melanin", "blood", "xi"], {"age": 30.0})
     assert set(four.undetermined) <= {"melanin", "blood", "xi"}
