@@ -47,6 +47,7 @@ import numpy as np
 
 from skinage.measured import (AGE_GROUP_NAMES, AGE_GROUP_TO_AGE, ETHNICITY_NAMES, ETHNICITY_TO_TYPE, SEXES, SITE_NAMES,
                               SITE_TO_MODEL, WAVELENGTHS_NM, archive_file_digest, load_issa)
+from skinage.subject import FINER_SITES, PAPER_SITES, SITES
 
 ROOT = Path(__file__).resolve().parent.parent
 OUT_JSON = ROOT / "python" / "skinage" / "data" / "calibration.json"
@@ -56,19 +57,20 @@ XI = 0.5  # the archive records no exposure: the model's default
 ANISOTROPY_EPIDERMIS = 0.8  # [vGJ89]: g of the epidermis, a sourced choice (docs/model.md)
 # The living epidermis of each site as a multiple of the forearm's: the palm's thick outer layer read as its
 # stratum corneum only (the paper's model thickens SC and LE 4.5 times), a choice (docs/model.md).
-SITE_THICKNESS_LE = {"face": 1.0, "forearm": 1.0, "hand-back": 1.0, "palm": 1.0}
+SITE_THICKNESS_LE = dict.fromkeys(SITES, 1.0)
 MIN_GROUP, MIN_HALF = 20, 10
 # The scale of an age-trend residual in the fit, per decade: a trend row weighs as one colour coordinate
 # of a group that misses by this much (a choice).
 TREND_SCALES = {"L": 0.5, "R650": 0.005}
 WAVELENGTHS = WAVELENGTHS_NM
 TYPES_FITTED = ("II", "III", "IV", "V", "VI")
+SITES_FITTED = tuple(s for s in SITES if s != "forearm")  # the forearm's factors are 1: the others are relative to it
 
 # The fitted choices: name, bounds (a flat vector <-> the shipped values, see to_values).
 PARAMETERS = [
     *[(f"melanin_{t}", (0.001, 0.5)) for t in TYPES_FITTED],
-    *[(f"site_melanin_{s}", (0.1, 3.0)) for s in ("face", "hand-back", "palm")],
-    *[(f"site_blood_{s}", (0.1, 5.0)) for s in ("face", "hand-back", "palm")],
+    *[(f"site_melanin_{s}", (0.1, 3.0)) for s in SITES_FITTED],
+    *[(f"site_blood_{s}", (0.1, 5.0)) for s in SITES_FITTED],
     ("sex_melanin_male", (0.3, 3.0)),
     ("sex_blood_male", (0.3, 3.0)),
     ("blood_scale", (0.05, 3.0)),
@@ -86,8 +88,8 @@ def to_values(x, anisotropy: float, site_thickness_le: dict) -> dict:
     by_type = {t: v[f"melanin_{t}"] for t in TYPES_FITTED}
     return {
         "melanin_fraction_by_type": {"I": by_type["II"] * paper_melanin("I") / paper_melanin("II"), **by_type},
-        "site_melanin": {"forearm": 1.0, **{s: v[f"site_melanin_{s}"] for s in ("face", "hand-back", "palm")}},
-        "site_blood": {"forearm": 1.0, **{s: v[f"site_blood_{s}"] for s in ("face", "hand-back", "palm")}},
+        "site_melanin": {"forearm": 1.0, **{s: v[f"site_melanin_{s}"] for s in SITES_FITTED}},
+        "site_blood": {"forearm": 1.0, **{s: v[f"site_blood_{s}"] for s in SITES_FITTED}},
         "sex_melanin": {"female": 1.0, "male": v["sex_melanin_male"]},
         "sex_blood": {"female": 1.0, "male": v["sex_blood_male"]},
         "blood_scale": v["blood_scale"],
@@ -106,8 +108,8 @@ def paper_vector() -> np.ndarray:
 
     b = Baseline()
     v = {f"melanin_{t}": paper_melanin(t) for t in TYPES_FITTED}
-    v.update({f"site_melanin_{s}": SITE_DEFAULTS[s].melanin for s in ("face", "hand-back", "palm")})
-    v.update({f"site_blood_{s}": SITE_DEFAULTS[s].blood for s in ("face", "hand-back", "palm")})
+    v.update({f"site_melanin_{s}": SITE_DEFAULTS[s].melanin for s in SITES_FITTED})
+    v.update({f"site_blood_{s}": SITE_DEFAULTS[s].blood for s in SITES_FITTED})
     v.update(sex_melanin_male=1.0, sex_blood_male=1.0, blood_scale=1.0, melanin_share_sc=b.melanin_share_sc,
              pheomelanin_g_per_l=b.pheomelanin_g_per_l,
              melanin_decline_per_decade=b.melanin_decline_per_decade,
@@ -176,8 +178,11 @@ class Evaluator:
         from skinage.biophysics import Baseline
 
         self.anisotropy, self.site_thickness_le = anisotropy, dict(site_thickness_le)
+        self.seen = {}  # (subject, its baseline) -> (CIELAB, R650)
         ages = tuple(sorted(AGE_GROUP_TO_AGE.values()))
-        tag = "-".join(f"{site_thickness_le[s]:g}" for s in sorted(site_thickness_le))
+        # A finer site has the structure of its Table 3 site: one set of reference runs serves both.
+        assert all(site_thickness_le[s] == site_thickness_le[within] for s, within in FINER_SITES.items())
+        tag = "-".join(f"{site_thickness_le[s]:g}" for s in sorted(PAPER_SITES))
         path = None if cache is None else cache / f"reference-g{anisotropy:g}-le{tag}-n{photons}-s{seed}.pickle"
         if path is not None and path.exists():
             self.fit_models = pickle.loads(path.read_bytes())
@@ -193,10 +198,11 @@ class Evaluator:
             path.parent.mkdir(parents=True, exist_ok=True)
             path.write_bytes(pickle.dumps(self.fit_models))
 
-    def reflectance(self, values: dict, skin_type: str, site: str, age: float, sex: str):
-        """Rd + Rsp (400-700 nm) of the model with ``values`` (skinage.calibration's shape)."""
+    def colour(self, values: dict, skin_type: str, site: str, age: float, sex: str):
+        """CIELAB and R650 of Rd + Rsp (400-700 nm) of the model with ``values`` (skinage.calibration's shape)."""
         from skinage.biophysics import Baseline, Overrides, baseline_for, biophysics
         from skinage.calibration import calibrated_baseline
+        from skinage.fit import lab_of
         from skinage.optics import mu_a_per_mm
         from skinage.subject import Subject
 
@@ -204,12 +210,16 @@ class Evaluator:
         assert values["anisotropy_epidermis"] == self.anisotropy and values["site_thickness_le"] == self.site_thickness_le
         subject = Subject(age_years=age, skin_type=skin_type, site=site, xi=XI, sex=sex)
         base = calibrated_baseline(baseline_for(subject), subject, values)
-        bio = biophysics(subject, Overrides(**{f.name: getattr(base, f.name) for f in dataclasses.fields(Baseline)}))
-        fm = self.fit_models[site]
-        mu_a = np.stack([mu_a_per_mm(layer, bio.baseline, fm.wavelength_nm) for layer in bio.layers])
-        node = fm.ages.index(age)
-        rd, _ = fm.reflectance(node, mu_a)
-        return rd + fm.nodes[node].specular
+        # A subject's colour depends on the candidate only through its baseline: a Jacobian column moves a few.
+        if (subject, base) not in self.seen:
+            bio = biophysics(subject, Overrides(**{f.name: getattr(base, f.name) for f in dataclasses.fields(Baseline)}))
+            fm = self.fit_models[FINER_SITES.get(site, site)]
+            mu_a = np.stack([mu_a_per_mm(layer, bio.baseline, fm.wavelength_nm) for layer in bio.layers])
+            node = fm.ages.index(age)
+            rd, _ = fm.reflectance(node, mu_a)
+            r = rd + fm.nodes[node].specular
+            self.seen[subject, base] = (lab_of(r, np.array(WAVELENGTHS)), float(r[WAVELENGTHS.index(650.0)]))
+        return self.seen[subject, base]
 
 
 def paper_melanin(skin_type: str) -> float:
@@ -219,14 +229,7 @@ def paper_melanin(skin_type: str) -> float:
 
 
 def model_predictions(evaluator: Evaluator, values: dict, subjects):
-    from skinage.fit import lab_of
-
-    wl = np.array(WAVELENGTHS)
-    out = {}
-    for s in subjects:
-        r = evaluator.reflectance(values, *s)
-        out[s] = (lab_of(r, wl), float(r[WAVELENGTHS.index(650.0)]))
-    return out
+    return {s: evaluator.colour(values, *s) for s in subjects}
 
 
 def trend_subjects(trends) -> set:
@@ -349,7 +352,7 @@ def figure(groups, paper_pred, calibrated_pred, path: Path) -> None:
 
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[1])
-    parser.add_argument("--photons", type=int, default=32_000, help="photons per wavelength of each reference run")
+    parser.add_argument("--photons", type=int, default=8_000, help="photons per wavelength of each reference run")
     parser.add_argument("--seed", type=int, default=1)
     parser.add_argument("--cache", type=Path, default=None,
                         help="folder to keep the reference runs in between runs of this script (they depend only on "
@@ -366,7 +369,7 @@ def main() -> None:
     groups, trends = measured_groups(df, lab_of)
     print(f"ISSA: {len(df)} spectra kept, {len(groups)} groups of >= {MIN_GROUP}, {len(trends['held_out'])} held-out trend rows "
           f"({time.time() - t0:.0f} s)", flush=True)
-    sites = sorted({g["model_site"] for g in groups})
+    sites = sorted({FINER_SITES.get(g["model_site"], g["model_site"]) for g in groups})
     paper_le = {site: SITE_DEFAULTS[site].thickness_le for site in SITE_THICKNESS_LE}
     paper_eval = Evaluator(sites, 0.0, paper_le, args.photons, args.seed, args.cache)
     calibrated_eval = Evaluator(sites, ANISOTROPY_EPIDERMIS, SITE_THICKNESS_LE, args.photons, args.seed, args.cache)

@@ -10,7 +10,7 @@ from hypothesis import strategies as st
 
 from skinage.biophysics import Baseline, Overrides, baseline_for, biophysics
 from skinage.errors import SkinageValueError
-from skinage.subject import SEXES, SITES, SKIN_TYPES, Subject
+from skinage.subject import FINER_SITES, SEXES, SITES, SKIN_TYPES, Subject
 
 NAMES_5 = ["stratum_corneum", "living_epidermis", "papillary_dermis", "reticular_dermis", "hypodermis"]
 
@@ -148,6 +148,15 @@ class TestSitesAndSex:
         for i in (2, 3):
             assert face.layers[i].blood_fraction == pytest.approx(1.5 * forearm.layers[i].blood_fraction, rel=1e-13)
         assert face.layers[4].blood_fraction == forearm.layers[4].blood_fraction == pytest.approx(0.05, rel=1e-13)
+
+    @pytest.mark.parametrize(("site", "within"), sorted(FINER_SITES.items()))
+    @pytest.mark.parametrize("skin_type", ["I", "VI"])
+    def test_a_finer_site_is_its_table_3_site_in_the_papers_model(self, site, within, skin_type):
+        # The paper describes four sites (Table 3); a finer one has every value of the site it lies in.
+        for age in (30.0, 75.0):
+            a = biophysics(Subject(age_years=age, skin_type=skin_type, site=site, xi=0.8))
+            b = biophysics(Subject(age_years=age, skin_type=skin_type, site=within, xi=0.8))
+            assert (a.baseline, a.layers, a.surface, a.dej) == (b.baseline, b.layers, b.surface, b.dej)
 
     @pytest.mark.parametrize("age", [30.0, 50.0, 60.0, 70.0, 80.0])
     def test_sebum_men_never_below_women(self, age):

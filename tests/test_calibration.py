@@ -12,7 +12,7 @@ import numpy as np
 import pytest
 
 from skinage import transport
-from skinage.biophysics import MODELS, Baseline, Overrides, baseline_for, biophysics
+from skinage.biophysics import MODELS, SITE_DEFAULTS, Baseline, Overrides, baseline_for, biophysics
 from skinage.calibration import CALIBRATED_FIELDS, calibration
 from skinage.cli import main
 from skinage.fit import FitModel, lab_of
@@ -109,6 +109,12 @@ def test_docs_state_the_shipped_values():
     row = next(line for line in section.splitlines() if line.startswith("| `melanin_fraction`"))
     for t in SKIN_TYPES:
         assert f"{t} {values['melanin_fraction_by_type'][t]:.3g}" in row, (t, row)
+    for site in SITES:  # the site table: paper melanin, calibrated melanin, paper blood, calibrated blood
+        row = next(line for line in section.splitlines() if line.startswith(f"| {site} "))
+        cells = [c.strip() for c in row.strip("|").split("|")][1:]
+        paper = SITE_DEFAULTS[site]
+        assert cells == [f"{paper.melanin:g}", f"{values['site_melanin'][site]:.3g}", f"{paper.blood:g}",
+                         f"{values['site_blood'][site]:.3g}"], row
     assert set(MODELS) == {"paper", "calibrated"}
 
 

@@ -370,8 +370,8 @@ def test_the_measured_band_is_the_archive_s(served):
 
     status, info = served.json("/api/info")
     assert info["measured"] is True
-    status, body = served.json("/api/measured?" + _q(skin_type="IV", site="face", sex="male", age="47", model="calibrated"))
-    assert status == 200 and body == band("IV", "face", "male", 47.0)
-    assert body["age_group"] == "40-49" and body["n"] >= 20
+    status, body = served.json("/api/measured?" + _q(skin_type="IV", site="face", sex="male", age="33", model="calibrated"))
+    assert status == 200 and body == band("IV", "face", "male", 33.0)
+    assert body["age_group"] == "30-39" and body["n"] >= 20
     status, body = served.json("/api/measured?" + _q(skin_type="I", site="face", sex="male", age="47"))
     assert status == 404 and "no measured records map to type I" in body["error"]

@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 
 from skinage.errors import SkinageValueError
-from skinage.subject import AGE_RANGE_YEARS, SEXES, SITES, SKIN_TYPES, Subject
+from skinage.subject import AGE_RANGE_YEARS, FINER_SITES, PAPER_SITES, SEXES, SITES, SKIN_TYPES, Subject
 
 
 def test_defaults_are_the_consolidated_default_subject():
@@ -17,7 +17,11 @@ def test_defaults_are_the_consolidated_default_subject():
 def test_accepted_values():
     assert AGE_RANGE_YEARS == (20.0, 80.0)
     assert SKIN_TYPES == ("I", "II", "III", "IV", "V", "VI")
-    assert set(SITES) == {"face", "forearm", "hand-back", "palm"}
+    assert PAPER_SITES == ("face", "forearm", "hand-back", "palm")  # [IG15] Table 3
+    # The archive's other sites [Lu25], each within a Table 3 site.
+    assert set(FINER_SITES) == {"cheekbone", "chin", "ear-lobe", "forehead", "neck", "nose", "outer-arm", "finger"}
+    assert set(FINER_SITES.values()) <= set(PAPER_SITES)
+    assert SITES == PAPER_SITES + tuple(FINER_SITES)
     assert set(SEXES) == {"female", "male"}
 
 

@@ -54,7 +54,7 @@ from dataclasses import asdict, dataclass, field, replace
 from typing import TYPE_CHECKING
 
 from skinage.errors import SkinageValueError
-from skinage.subject import Subject
+from skinage.subject import FINER_SITES, Subject
 from skinage.surface import Surface, surface
 
 if TYPE_CHECKING:
@@ -289,6 +289,7 @@ SITE_DEFAULTS = {
     "hand-back": SiteDefaults(),
     "palm": SiteDefaults(thickness_sc=4.5, thickness_le=4.5, melanin=0.3, blood=1.2, sebum=0.0),
 }
+SITE_DEFAULTS.update({site: SITE_DEFAULTS[within] for site, within in FINER_SITES.items()})  # the paper knows four sites
 
 # Representative LE melanosome fraction per Fitzpatrick type, inside [IG15] Fig. 12's ranges (docs/science-notes.md §7).
 MELANIN_FRACTION_BY_TYPE = {"I": 0.02, "II": 0.04, "III": 0.10, "IV": 0.20, "V": 0.30, "VI": 0.40}

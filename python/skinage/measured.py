@@ -34,8 +34,8 @@ ETHNICITY_NAMES = {"CA": "Caucasian", "CN": "Chinese", "JP": "Japanese", "AB": "
                    "AF": "African"}
 AGE_GROUP_TO_AGE = {1: 20.0, 2: 25.0, 3: 35.0, 4: 45.0, 5: 55.0, 6: 67.0}  # <20 at the model's 20; >60 at 67
 AGE_GROUP_NAMES = {1: "<20", 2: "20-29", 3: "30-39", 4: "40-49", 5: "50-59", 6: ">60"}
-SITE_TO_MODEL = {1: "hand-back", 2: "face", 3: "face", 4: "face", 5: "face", 6: "face", 7: "forearm", 8: "face",
-                 9: "face", 10: "forearm", 11: "palm", 12: "hand-back"}
+SITE_TO_MODEL = {1: "hand-back", 2: "face", 3: "cheekbone", 4: "chin", 5: "ear-lobe", 6: "forehead", 7: "forearm",
+                 8: "neck", 9: "nose", 10: "outer-arm", 11: "palm", 12: "finger"}
 SITE_NAMES = {1: "back of hand", 2: "cheek", 3: "cheek bone", 4: "chin", 5: "ear lobe", 6: "forehead",
               7: "inner arm", 8: "neck", 9: "nose tip", 10: "outer arm", 11: "palm", 12: "ring finger"}
 SEXES = {"F": "female", "M": "male"}

@@ -4,11 +4,14 @@ Public objects
 --------------
 Subject      frozen, validated: age, sex, Fitzpatrick skin type, body site, exposure xi
 AGE_RANGE_YEARS, SEXES, SKIN_TYPES, SITES   the accepted values
+PAPER_SITES, FINER_SITES                    the sites of [IG15] Table 3, and the finer ones with the Table 3 site each lies in
 
 References
 ----------
 [IG15] Iglesias-Guitian, Aliaga, Jarabo, Gutierrez (2015). A Biophysically-Based Model of the Optical
        Properties of Skin Aging. Comput. Graph. Forum 34(2). Section 4 (inputs), Eq. 4 (xi), Table 3, Fig. 12.
+[Lu25] Lu, Y. et al. (2025) The International Skin Spectra Archive (ISSA). Scientific Data,
+       doi:10.1038/s41597-025-04857-5 (its twelve body sites).
 """
 
 from __future__ import annotations
@@ -19,7 +22,7 @@ from dataclasses import asdict, dataclass
 
 from skinage.errors import SkinageValueError
 
-__all__ = ["AGE_RANGE_YEARS", "SEXES", "SITES", "SKIN_TYPES", "Subject"]
+__all__ = ["AGE_RANGE_YEARS", "FINER_SITES", "PAPER_SITES", "SEXES", "SITES", "SKIN_TYPES", "Subject"]
 
 # The aging data the model rests on span ages 20-80 ([IG15] sections 4.1-4.4: DEJ 20-80 [GGF*10],
 # collagen 30-80 [BBF*91], Rz and sebum "young" to "elderly"). The laws start at the age-30 base
@@ -27,7 +30,14 @@ __all__ = ["AGE_RANGE_YEARS", "SEXES", "SITES", "SKIN_TYPES", "Subject"]
 AGE_RANGE_YEARS = (20.0, 80.0)
 SEXES = ("female", "male")
 SKIN_TYPES = ("I", "II", "III", "IV", "V", "VI")  # Fitzpatrick scale [Fit88], [IG15] Fig. 12
-SITES = ("face", "forearm", "hand-back", "palm")  # the body sites of [IG15] Table 3
+PAPER_SITES = ("face", "forearm", "hand-back", "palm")  # the body sites of [IG15] Table 3
+# The archive's finer sites [Lu25] that Table 3's do not name, each with the Table 3 site whose structure it has (a
+# judgement, docs/model.md): in the paper's model a finer site is that site in every value; the calibrated model
+# fits its own melanin and blood factors. The archive's cheek, inner arm and back of hand are Table 3's face,
+# forearm and back of the hand.
+FINER_SITES = {"cheekbone": "face", "chin": "face", "ear-lobe": "face", "forehead": "face", "neck": "face",
+               "nose": "face", "outer-arm": "forearm", "finger": "hand-back"}
+SITES = PAPER_SITES + tuple(FINER_SITES)
 
 
 @dataclass(frozen=True)
@@ -47,7 +57,9 @@ class Subject:
     skin_type
         Fitzpatrick type ``'I'`` ... ``'VI'``; it sets the age-30 melanin fraction ([IG15] Fig. 12).
     site
-        ``'face'``, ``'forearm'``, ``'hand-back'`` or ``'palm'`` ([IG15] Table 3).
+        ``'face'``, ``'forearm'``, ``'hand-back'`` or ``'palm'`` ([IG15] Table 3), or one of the finer sites of
+        ``FINER_SITES`` ([Lu25]): ``'cheekbone'``, ``'chin'``, ``'ear-lobe'``, ``'forehead'``, ``'neck'``,
+        ``'nose'``, ``'outer-arm'``, ``'finger'`` (the ring finger's back).
     xi
         Exposure to external aging agents in [0, 1], the xi of [IG15] Eq. 4 (0 none, 1 full); Table 3
         calls it "skin care". It has no effect at age 30 and below.

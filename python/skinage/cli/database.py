@@ -25,6 +25,7 @@ from skinage.cli.options import (
     as_whole,
 )
 from skinage.errors import SkinageValueError
+from skinage.subject import SITES
 
 database_app = typer.Typer(
     name="database",
@@ -45,7 +46,7 @@ def build_command(
     ages: Annotated[str, typer.Option("--ages", help="START:STOP:STEP or A,B,C in years, 20-80.", rich_help_panel=GRID)] = "20:80:10",
     xi: Annotated[str, typer.Option("--xi", help="Exposure values, 0-1: A,B,C or START:STOP:STEP.", rich_help_panel=GRID)] = "0,0.5,1",
     sexes: Annotated[str, typer.Option("--sexes", help="female, male or female,male.", rich_help_panel=GRID)] = "female",
-    sites: Annotated[str, typer.Option("--sites", help="Comma list of face, forearm, hand-back, palm.", rich_help_panel=GRID)] = "forearm",
+    sites: Annotated[str, typer.Option("--sites", help="Comma list of " + ", ".join(SITES) + ".", rich_help_panel=GRID)] = "forearm",
     layers: LayersOption = "5",
     model: ModelOption = "paper",
     wavelengths: WavelengthsOption = "400:700:10",
