@@ -12,7 +12,7 @@ use crate::result::{Exits, RunResult};
 use crate::simd::L;
 
 const _: () = assert!(MAX_BINS <= i32::MAX as usize, "bin indices are converted through i32");
-const _: () = assert!(MAX_BINS_2D <= u32::MAX as usize, "A(r, z) cells are indexed in u32");
+const _: () = assert!(MAX_BINS_2D + MAX_BINS <= u32::MAX as usize, "A(r, z) cells (nr · (nz + 1)) are indexed in u32");
 
 /// ⌊v⌋ for v ≥ 0, capped at `cap` (NaN gives 0; caps are grid sizes, at most `MAX_BINS`).
 #[inline(always)]
@@ -115,11 +115,15 @@ pub struct Tally {
     record_2d: bool,
     photons: u64,
     a_layer: Vec<f64>,
-    a_z: Vec<f64>, // nz bins then the overflow
+    /// A(z): nz bins then the overflow; summed here only without the 2-D arrays (with them, A(z)
+    /// is A(r, z) summed over the rings, [`Tally::a_z`]).
+    a_z: Vec<f64>,
     rd_r: Vec<f64>, // nr rings then the overflow
     tt_r: Vec<f64>,
     rd_a: Vec<f64>,
     tt_a: Vec<f64>,
+    /// A(r, z): nr rings of nz + 1 depth bins each, the last for the depths beyond the grid (folded
+    /// into bin nz − 1 in the result, as MCML does).
     a_rz: Vec<f64>,
     rd_ra: Vec<f64>,
     tt_ra: Vec<f64>,
@@ -148,7 +152,7 @@ impl Tally {
             tt_r: vec![0.0; nr + 1],
             rd_a: vec![0.0; na],
             tt_a: vec![0.0; na],
-            a_rz: two_d(nr * nz),
+            a_rz: two_d(nr * (nz + 1)),
             rd_ra: two_d(nr * na),
             tt_ra: two_d(nr * na),
             reflected: Moments::default(),
@@ -201,7 +205,7 @@ impl Tally {
     /// depth bins of all lanes are computed together (one vector operation each).
     /// With the 2-D arrays, each lane's A(r, z) cell is computed with the depth bins, all lanes
     /// together (the radii's square roots and both conversions as vector operations), and only the
-    /// two sums are added lane by lane: the same cells and the same order of additions as
+    /// additions are made lane by lane: the same cells and the same order of additions as
     /// [`Tally::deposit`].
     #[inline(always)]
     pub fn deposit_lanes(&mut self, lanes: u32, dw: &[f64; L], site: [&[f64; L]; 3]) {
@@ -217,30 +221,43 @@ impl Tally {
             return;
         }
         let (nr, inv_dr) = (self.grid.nr, self.inv_dr);
-        // ⌊r/dr⌋ capped at nr − 1 (as `deposit_in_bin`), times nz, plus the depth bin capped at
-        // nz − 1: below MAX_BINS_2D, so u32 arithmetic, which vectorises.
+        // ⌊r/dr⌋ capped at nr − 1 (as `deposit_in_bin`), times nz + 1, plus the depth bin (nz for
+        // the overflow): below MAX_BINS_2D + MAX_BINS, so u32 arithmetic, which vectorises.
         let cell: [u32; L] = std::array::from_fn(|j| {
             let (x, y) = (site[0][j], site[1][j]);
             let ir = bin((x * x + y * y).sqrt() * inv_dr, nr - 1) as u32;
-            ir * nz as u32 + (iz[j] as u32).min(nz as u32 - 1)
+            ir * (nz as u32 + 1) + iz[j] as u32
         });
         while rest != 0 {
             let j = rest.trailing_zeros() as usize;
             rest &= rest - 1;
-            self.a_z[iz[j]] += dw[j];
             self.a_rz[cell[j] as usize] += dw[j];
         }
     }
 
-    /// Weight `dw` into depth bin `iz` (nz for the overflow) and, when recorded, into A(r, z).
+    /// Weight `dw` into depth bin `iz` (nz for the overflow): of A(r, z) when recorded (A(z) is
+    /// then its sum over the rings), else of A(z).
     #[inline(always)]
     fn deposit_in_bin(&mut self, iz: usize, dw: f64, r_mm: impl FnOnce() -> f64) {
-        self.a_z[iz] += dw;
         if self.record_2d {
-            let nz = self.grid.nz;
             let ir = ((r_mm() * self.inv_dr) as usize).min(self.grid.nr - 1);
-            self.a_rz[ir * nz + iz.min(nz - 1)] += dw;
+            self.a_rz[ir * (self.grid.nz + 1) + iz] += dw;
+        } else {
+            self.a_z[iz] += dw;
         }
+    }
+
+    /// A(z), nz bins then the overflow: with the 2-D arrays, A(r, z) summed over the rings
+    /// [WJZ95, Sum2DA()], else the depth bins summed directly.
+    fn a_z(&self) -> Vec<f64> {
+        if !self.record_2d {
+            return self.a_z.clone();
+        }
+        let mut a_z = vec![0.0; self.grid.nz + 1];
+        for ring in self.a_rz.chunks_exact(self.grid.nz + 1) {
+            a_z.iter_mut().zip(ring).for_each(|(a, x)| *a += x);
+        }
+        a_z
     }
 
     /// A packet of weight `w` leaves through the top at (x, y) with exit-angle cosine `cos_exit`
@@ -381,6 +398,9 @@ impl Tally {
         let (t_total, t_total_stderr) = self.transmitted.mean_stderr(n);
         let (a_total, a_total_stderr) = self.absorbed.mean_stderr(n);
         let (roulette_gain, roulette_gain_stderr) = self.roulette.mean_stderr(n);
+        let a_z = self.a_z();
+        // A(r, z) per ring cell, the depths beyond the grid folded into the last bin [WJZ95, Drop()].
+        let a_rz = self.a_rz.chunks_exact(nz + 1).flat_map(|ring| (0..nz).map(move |iz| if iz == nz - 1 { ring[iz] + ring[nz] } else { ring[iz] }));
         RunResult {
             photons: n,
             r_specular,
@@ -391,8 +411,8 @@ impl Tally {
             a_total,
             a_total_stderr,
             a_layer: self.a_layer.iter().map(|a| a / nf).collect(),
-            a_z_per_mm: self.a_z[..nz].iter().map(|a| a / (nf * dz)).collect(),
-            a_z_overflow: self.a_z[nz] / nf,
+            a_z_per_mm: a_z[..nz].iter().map(|a| a / (nf * dz)).collect(),
+            a_z_overflow: a_z[nz] / nf,
             rd_r_per_mm2: per_ring(&self.rd_r),
             rd_r_overflow: self.rd_r[nr] / nf,
             tt_r_per_mm2: per_ring(&self.tt_r),
@@ -400,7 +420,7 @@ impl Tally {
             rd_a_per_sr: per_cone(&self.rd_a),
             tt_a_per_sr: per_cone(&self.tt_a),
             // Volume of a ring cell 2π(ir + ½)dr²·dz [WJZ95, ScaleA()].
-            a_rz_per_mm3: (0..self.a_rz.len()).map(|k| self.a_rz[k] / (nf * ring(k / nz) * dz)).collect(),
+            a_rz_per_mm3: a_rz.enumerate().map(|(k, a)| a / (nf * ring(k / nz) * dz)).collect(),
             rd_ra_per_mm2_sr: per_ring_cone(&self.rd_ra),
             tt_ra_per_mm2_sr: per_ring_cone(&self.tt_ra),
             roulette_gain,
@@ -446,7 +466,7 @@ mod tests {
         }
         let bits = |v: &[f64]| v.iter().map(|x| x.to_bits()).collect::<Vec<_>>();
         assert_eq!(bits(&lanes.a_rz), bits(&single.a_rz));
-        assert_eq!(bits(&lanes.a_z), bits(&single.a_z));
+        assert_eq!(bits(&lanes.a_z()), bits(&single.a_z()));
         assert!(lanes.a_rz.iter().filter(|&&x| x > 0.0).count() > 10, "the sites cover many cells");
     }
 
