@@ -84,9 +84,9 @@ struct LayerTable {
     /// upper end, for the test of which steps may meet a sinusoid.
     top_band: [Vec<f32>; 2],
     bot_band: [Vec<f32>; 2],
-    /// Depth (mm) of the top and bottom plane of each layer.
-    z_top: Vec<f64>,
-    z_bot: Vec<f64>,
+    /// Depth (mm) of each surface's plane (surface l is the top of layer l and the bottom of
+    /// layer l − 1), for the plane ahead of a lane: entry layer + 1 going down, else entry layer.
+    z_surface: Vec<f64>,
     /// The surfaces as sheets (a plane as a sheet of zero amplitude, never searched): surface l is
     /// the top of layer l and the bottom of layer l − 1.
     sheet: Sheet<Vec<f64>>,
@@ -119,8 +119,7 @@ impl LayerTable {
             bot_sinusoid: pad(per_layer(&|l| sinusoid(l + 1))),
             top_band: [pad(per_layer(&|l| m.surfaces[l].band().0)), pad(per_layer(&|l| m.surfaces[l].band().1))],
             bot_band: [pad(per_layer(&|l| m.surfaces[l + 1].band().0)), pad(per_layer(&|l| m.surfaces[l + 1].band().1))],
-            z_top: padded(per_layer(&|l| m.surfaces[l].band().0)),
-            z_bot: padded(per_layer(&|l| m.surfaces[l + 1].band().0)),
+            z_surface: padded(m.surfaces.iter().map(|s| s.band().0).collect()),
             sheet: Sheet {
                 z_mean: field(|s| s.z_mean),
                 amplitude: field(|s| s.amplitude),
@@ -170,8 +169,6 @@ struct Outcome {
     /// Length of the step (mm).
     d: D16,
     cos_t: S16,
-    dw: D16,
-    site: [D16; 3],
     /// The uniform of the roulette, for the lanes below the threshold.
     xi_roulette: S16,
     up: N16,
@@ -550,21 +547,13 @@ impl<'m> Lanes<'m> {
         out
     }
 
-    /// The absorbed weight of every lane that deposited some, into the depth bins (the sums per
-    /// layer are handed over when a packet leaves a layer).
-    #[inline(always)]
-    fn deposit(&self, o: &Outcome, tally: &mut Tally) {
-        tally.deposit_lanes(o.deposit, &o.dw.0, [&o.site[0].0, &o.site[1].0, &o.site[2].0]);
-    }
-
-    /// The per-lane part of a step: deposits, paths, then the lanes with rare events one by one;
-    /// a lane whose packet ended takes the next packet ([`Lanes::refill`]).
+    /// The per-lane part of a step after its deposits ([`k_step`]): paths, then the lanes with
+    /// rare events one by one; a lane whose packet ended takes the next packet ([`Lanes::refill`]).
     ///
     /// # Safety
     /// The processor must have the instruction set that `K` uses.
     #[inline(always)]
     unsafe fn finish_lanes<K: Kernel>(&mut self, o: &Outcome, photons: u64, launched: &mut u64, tally: &mut Tally) {
-        self.deposit(o, tally);
         if self.records_paths {
             for j in 0..L {
                 if self.active.get(j) && !o.scalar.get(j) {
@@ -673,15 +662,14 @@ type Flags<K> = <<K as Kernel>::R as Real>::Mask;
 
 /// The step before any interface search [WJ92 ch. 3, "step size", "hit boundary"]: the free path,
 /// the distance to the scattering site, to the plane ahead (infinite toward a sinusoid or away from
-/// the plane), the planes' depths, which surfaces of each lane's layer are sinusoids, and the lanes
+/// the plane), the depth of the plane ahead, which surfaces of each lane's layer are sinusoids, and the lanes
 /// to park (bit j for lane j): those whose step may meet a sinusoid and have not been searched.
 struct Path<R: Real> {
     fp: R,
     to_scatter: R,
     to_top: R,
     to_bot: R,
-    z_top: D16,
-    z_bot: D16,
+    z_plane: D16,
     top_sin: R::Mask,
     bot_sin: R::Mask,
     park: u32,
@@ -699,13 +687,13 @@ unsafe fn k_path<K: Kernel>(l: &Lanes) -> Path<K::R> {
     let to_scatter = distance_to_scatter(fp, K::lookup(&t.mu_s, &l.layer), K::lookup(&t.inv_mu_s, &l.layer));
     let (up, down) = (uz.lt(c(0.0)), c(0.0).lt(uz));
     // The plane ahead (the top one when going up), one division for both.
-    let (z_top, z_bot, top_sin, bot_sin) = k_surfaces::<K>(l);
-    let dz = K::select_wide(up, &z_top, &z_bot) - l.pos[2];
+    let (z_plane, top_sin, bot_sin) = k_surfaces::<K>(l, uz);
+    let dz = z_plane - l.pos[2];
     let to_plane = plane_distance(K::narrow(&dz), uz);
     let to_top = K::R::select(up & !top_sin, to_plane, inf);
     let to_bot = K::R::select(down & !bot_sin, to_plane, inf);
     if !t.any_sinusoid {
-        return Path { fp, to_scatter, to_top, to_bot, z_top, z_bot, top_sin, bot_sin, park: 0 };
+        return Path { fp, to_scatter, to_top, to_bot, z_plane, top_sin, bot_sin, park: 0 };
     }
     // Steps that may meet a sinusoid's band [z̄ − A, z̄ + A] before the scattering site or the
     // plane: the step's depth range in single precision, widened by a margin far above its
@@ -721,7 +709,7 @@ unsafe fn k_path<K: Kernel>(l: &Lanes) -> Path<K::R> {
     let (lo, hi) = (K::lookup(&t.bot_band[0], &l.layer), K::lookup(&t.bot_band[1], &l.layer));
     let meets_bot = !((hi0.lt(lo) & hi1.lt(lo)) | (hi.lt(lo0) & hi.lt(lo1)));
     let park = K::mask(l.active) & !searched & ((top_sin & meets_top) | (bot_sin & meets_bot));
-    Path { fp, to_scatter, to_top, to_bot, z_top, z_bot, top_sin, bot_sin, park: K::bits(park) }
+    Path { fp, to_scatter, to_top, to_bot, z_plane, top_sin, bot_sin, park: K::bits(park) }
 }
 
 /// `path` without the lanes to park that [`k_leaving`] clears. (Apart from [`k_path`]: there its
@@ -774,21 +762,27 @@ unsafe fn k_leaving<K: Kernel>(l: &Lanes, sheet: &Sheet<f64>, z0: K::R, uz: K::R
     c(0.0).lt(dh_low) & margin.lt(end) & (c(4.0) * m * margin).lt(dh_low * dh_low)
 }
 
-/// Per lane, the depths of the top and bottom planes of its layer (mm), and whether the top and
-/// bottom surfaces are sinusoids.
+/// Per lane, the depth (mm) of the plane ahead for direction cosine `uz` (the top plane of its
+/// layer going up, else the bottom one), and whether the top and bottom surfaces are sinusoids
+/// (no lane's, without sinusoids: no look-up).
 #[inline(always)]
-unsafe fn k_surfaces<K: Kernel>(l: &Lanes) -> (D16, D16, Flags<K>, Flags<K>) {
+unsafe fn k_surfaces<K: Kernel>(l: &Lanes, uz: K::R) -> (D16, Flags<K>, Flags<K>) {
     let (t, c) = (&l.table, |x: f64| unsafe { K::splat(x) });
-    let (z_top, z_bot) = (K::lookup_wide(&t.z_top, &l.layer), K::lookup_wide(&t.z_bot, &l.layer));
-    (z_top, z_bot, c(0.5).lt(K::lookup(&t.top_sinusoid, &l.layer)), c(0.5).lt(K::lookup(&t.bot_sinusoid, &l.layer)))
+    let down = V16(K::flags(uz.lt(c(0.0))).0.map(|m| !m & 1));
+    let z_plane = K::lookup_wide(&t.z_surface, &l.layer.wrapping_add(down));
+    if !t.any_sinusoid {
+        let none = c(1.0).lt(c(0.0));
+        return (z_plane, none, none);
+    }
+    (z_plane, c(0.5).lt(K::lookup(&t.top_sinusoid, &l.layer)), c(0.5).lt(K::lookup(&t.bot_sinusoid, &l.layer)))
 }
 
 /// [`Path`] when no lane needs parking and every lane's free path and distances are known
 /// (`step`: as in [`Lanes::refill`]).
 #[inline(always)]
 unsafe fn k_path_of<K: Kernel>(l: &Lanes, step: &[S16; 4]) -> Path<K::R> {
-    let (z_top, z_bot, top_sin, bot_sin) = k_surfaces::<K>(l);
-    Path { fp: K::load(&step[0]), to_scatter: K::load(&step[1]), to_top: K::load(&step[2]), to_bot: K::load(&step[3]), z_top, z_bot, top_sin, bot_sin, park: 0 }
+    let (z_plane, top_sin, bot_sin) = k_surfaces::<K>(l, K::load(&l.u[2]));
+    Path { fp: K::load(&step[0]), to_scatter: K::load(&step[1]), to_top: K::load(&step[2]), to_bot: K::load(&step[3]), z_plane, top_sin, bot_sin, park: 0 }
 }
 
 /// Where the step of each lane ends, from its [`Path`] and, for a lane back from the search
@@ -823,7 +817,8 @@ unsafe fn k_geometry<K: Kernel>(l: &Lanes, path: &Path<K::R>) -> Geometry {
         open = K::splat(1.0).lt(K::splat(0.0)); // no lane
     }
     let scalar = open | d.eq(inf);
-    let plane = K::select_wide(hit_top, &path.z_top, &path.z_bot);
+    // The plane hit is the one ahead (a plane is hit only toward it).
+    let plane = path.z_plane;
     Geometry {
         fp: K::store(fp),
         d: K::store(d),
@@ -1033,8 +1028,6 @@ unsafe fn k_commit<K: Kernel>(l: &mut Lanes, g: &Geometry, a: &Absorption, t: &T
     Outcome {
         d: g.d_wide,
         cos_t: t.cos_t,
-        dw: a.dw,
-        site: a.site,
         xi_roulette: *xi_roulette,
         up: g.up,
         scalar: g.scalar,
@@ -1048,9 +1041,11 @@ unsafe fn k_commit<K: Kernel>(l: &mut Lanes, g: &Geometry, a: &Absorption, t: &T
 }
 
 /// The vector part of one step (see the module docs): draw, geometry, absorption, spin, the
-/// boundary and the write-back, inlined into one function per instruction set.
+/// boundary and the write-back, inlined into one function per instruction set; then the absorbed
+/// weight of every lane that deposited some goes into the depth bins (the sums per layer are
+/// handed over when a packet leaves a layer), before any scalar step's deposits.
 #[inline(always)]
-unsafe fn k_step<K: Kernel>(l: &mut Lanes, photons: u64, launched: &mut u64) -> Outcome {
+unsafe fn k_step<K: Kernel>(l: &mut Lanes, photons: u64, launched: &mut u64, tally: &mut Tally) -> Outcome {
     let mut path = k_leave::<K>(l, k_path::<K>(l));
     // Packets whose step may meet a sinusoid go to the search queue and their lanes take others
     // (the docs of `Lanes`); a new photon may need parking in turn.
@@ -1084,6 +1079,7 @@ unsafe fn k_step<K: Kernel>(l: &mut Lanes, photons: u64, launched: &mut u64) -> 
     let t = k_boundary::<K>(l, &g, &spun, &xi[4]);
     let o = k_commit::<K>(l, &g, &a, &t, &xi[5], next_free_path);
     l.searched = N16([0; L]);
+    tally.deposit_lanes(o.deposit, &a.dw.0, [&a.site[0].0, &a.site[1].0, &a.site[2].0]);
     o
 }
 
@@ -1503,7 +1499,7 @@ unsafe fn trace_lanes<K: Kernel>(m: &Medium, roulette: Roulette, seed: u64, firs
             return false;
         }
         // SAFETY: the caller guarantees K's instruction set.
-        let o = unsafe { k_step::<K>(&mut lanes, photons, &mut launched) };
+        let o = unsafe { k_step::<K>(&mut lanes, photons, &mut launched, tally) };
         // SAFETY: as above.
         unsafe { lanes.finish_lanes::<K>(&o, photons, &mut launched, tally) };
     }
