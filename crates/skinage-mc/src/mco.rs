@@ -23,6 +23,7 @@
 //! (1995), Comput. Methods Programs Biomed. 47:131.
 
 use std::f64::consts::PI;
+use std::fmt::{self, Write as _};
 use std::io::{self, Write};
 
 use crate::error::InputError;
@@ -295,7 +296,7 @@ fn write_matrix<W: Write>(out: &mut W, key: &str, sym: &str, unit: &str, axis: &
     writeln!(out, "# {sym}[nr-1][0], [nr-1][1],..[nr-1][{n2}-1]")?;
     writeln!(out, "{key}")?;
     for (i, &v) in values.iter().enumerate() {
-        write!(out, "{} ", e12(v))?;
+        write!(out, "{:>12} ", CExp(v, 4))?;
         if (i + 1) % 5 == 0 {
             writeln!(out)?;
         }
@@ -305,16 +306,58 @@ fn write_matrix<W: Write>(out: &mut W, key: &str, sym: &str, unit: &str, axis: &
 
 /// C's "%12.4E": MCML's format for array values.
 fn e12(x: f64) -> String {
-    format!("{:>12}", c_e(x, 4))
+    format!("{:>12}", CExp(x, 4))
 }
 
 /// C's `printf("%.{prec}E", x)`: mantissa with `prec` decimals, exponent with a sign and at
 /// least two digits (C11 §7.21.6.1).
 pub fn c_e(x: f64, prec: usize) -> String {
-    let s = format!("{:.*e}", prec, x);
-    let (mantissa, exp) = s.split_once('e').unwrap_or((&s, "0"));
-    let exp: i32 = exp.parse().unwrap_or(0);
-    format!("{mantissa}E{}{:02}", if exp < 0 { '-' } else { '+' }, exp.abs())
+    CExp(x, prec).to_string()
+}
+
+/// [`c_e`] as a `Display` (width and alignment apply to the whole number), formatted on the
+/// stack: the arrays' hundreds of thousands of values are written without an allocation each.
+struct CExp(f64, usize);
+
+impl fmt::Display for CExp {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        let mut rust = Stack::default();
+        write!(rust, "{:.*e}", self.1, self.0)?;
+        let s = rust.as_str();
+        let (mantissa, exp) = s.split_once('e').unwrap_or((s, "0"));
+        let exp: i32 = exp.parse().unwrap_or(0);
+        let mut c = Stack::default();
+        write!(c, "{mantissa}E{}{:02}", if exp < 0 { '-' } else { '+' }, exp.abs())?;
+        f.pad(c.as_str())
+    }
+}
+
+/// A short text built on the stack (`fmt::Write`; longer text is an error).
+struct Stack {
+    bytes: [u8; 48],
+    len: usize,
+}
+
+impl Default for Stack {
+    fn default() -> Self {
+        Self { bytes: [0; 48], len: 0 }
+    }
+}
+
+impl Stack {
+    fn as_str(&self) -> &str {
+        // Only whole `&str`s are ever appended (`write_str`).
+        std::str::from_utf8(&self.bytes[..self.len]).unwrap_or_default()
+    }
+}
+
+impl fmt::Write for Stack {
+    fn write_str(&mut self, s: &str) -> fmt::Result {
+        let end = self.len + s.len();
+        self.bytes.get_mut(self.len..end).ok_or(fmt::Error)?.copy_from_slice(s.as_bytes());
+        self.len = end;
+        Ok(())
+    }
 }
 
 /// C's `printf("%.{prec}G", x)` (C11 §7.21.6.1): with P = prec (0 counts as 1) and X the
