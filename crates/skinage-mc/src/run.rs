@@ -88,10 +88,13 @@ impl Accumulator {
             let Some(tallies) = self.trace_group(k, hi, stop) else {
                 return Ok(false);
             };
-            for t in tallies {
-                self.total.fold_ref(&t);
-                self.spare.lock().unwrap_or_else(|e| e.into_inner()).push(t);
+            // Folded in batch order, the cells shared among the run's threads (`Tally::fold_all`).
+            let (total, pool) = (&mut self.total, &self.pool);
+            match pool {
+                Some(pool) => pool.install(|| total.fold_all(&tallies)),
+                None => total.fold_all(&tallies),
             }
+            self.spare.lock().unwrap_or_else(|e| e.into_inner()).extend(tallies);
             self.batches_done = hi;
             k = hi;
         }

@@ -7,6 +7,8 @@
 
 use std::f64::consts::PI;
 
+use rayon::prelude::*;
+
 use crate::config::{Grid, MAX_BINS, MAX_BINS_2D};
 use crate::result::{Exits, RunResult};
 use crate::simd::L;
@@ -340,35 +342,43 @@ impl Tally {
     /// Adds the sums of a later batch. Folding batches in index order makes results independent
     /// of how batches were spread over threads.
     pub fn fold(&mut self, o: Tally) {
-        self.fold_ref(&o);
+        self.fold_all(std::slice::from_ref(&o));
     }
 
-    /// [`Tally::fold`] leaving `o` as it is (to be reset and reused).
-    pub fn fold_ref(&mut self, o: &Tally) {
-        self.photons += o.photons;
-        for (a, b) in [
-            (&mut self.a_layer, &o.a_layer),
-            (&mut self.a_z, &o.a_z),
-            (&mut self.rd_r, &o.rd_r),
-            (&mut self.tt_r, &o.tt_r),
-            (&mut self.rd_a, &o.rd_a),
-            (&mut self.tt_a, &o.tt_a),
-            (&mut self.a_rz, &o.a_rz),
-            (&mut self.rd_ra, &o.rd_ra),
-            (&mut self.tt_ra, &o.tt_ra),
-        ] {
-            a.iter_mut().zip(b).for_each(|(x, y)| *x += y);
+    /// Adds the sums of the later batches `later`, in their order, leaving them as they are (to
+    /// be reset and reused): every sum gets their values one after the other, the bits of folding
+    /// them one by one. The arrays' cells are shared out in blocks among the threads of the
+    /// current rayon pool (each cell's additions still in batch order), and each block takes every
+    /// batch's values while it is in cache.
+    pub fn fold_all(&mut self, later: &[Tally]) {
+        /// Cells per block (128 KB of f64).
+        const BLOCK: usize = 1 << 14;
+        fn arrays(t: &Tally) -> [&[f64]; 9] {
+            [&t.a_layer, &t.a_z, &t.rd_r, &t.tt_r, &t.rd_a, &t.tt_a, &t.a_rz, &t.rd_ra, &t.tt_ra].map(Vec::as_slice)
         }
-        self.reflected.fold(&o.reflected);
-        self.transmitted.fold(&o.transmitted);
-        self.absorbed.fold(&o.absorbed);
-        self.roulette.fold(&o.roulette);
-        self.lost += o.lost;
-        if let (Some(e), Some(oe)) = (self.exits.as_mut(), o.exits.as_ref()) {
-            e.top.extend_from_slice(&oe.top);
-            e.radius_mm.extend_from_slice(&oe.radius_mm);
-            e.weight.extend_from_slice(&oe.weight);
-            e.path_mm.extend_from_slice(&oe.path_mm);
+        let sums = [&mut self.a_layer, &mut self.a_z, &mut self.rd_r, &mut self.tt_r, &mut self.rd_a, &mut self.tt_a, &mut self.a_rz, &mut self.rd_ra, &mut self.tt_ra];
+        let parts: Vec<_> = later.iter().map(arrays).collect();
+        for (k, sum) in sums.into_iter().enumerate() {
+            sum.par_chunks_mut(BLOCK).enumerate().for_each(|(b, block)| {
+                let cells = b * BLOCK..b * BLOCK + block.len();
+                for p in &parts {
+                    block.iter_mut().zip(&p[k][cells.clone()]).for_each(|(x, y)| *x += y);
+                }
+            });
+        }
+        for o in later {
+            self.photons += o.photons;
+            self.reflected.fold(&o.reflected);
+            self.transmitted.fold(&o.transmitted);
+            self.absorbed.fold(&o.absorbed);
+            self.roulette.fold(&o.roulette);
+            self.lost += o.lost;
+            if let (Some(e), Some(oe)) = (self.exits.as_mut(), o.exits.as_ref()) {
+                e.top.extend_from_slice(&oe.top);
+                e.radius_mm.extend_from_slice(&oe.radius_mm);
+                e.weight.extend_from_slice(&oe.weight);
+                e.path_mm.extend_from_slice(&oe.path_mm);
+            }
         }
     }
 
