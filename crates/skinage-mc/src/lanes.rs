@@ -1043,7 +1043,8 @@ unsafe fn k_commit<K: Kernel>(l: &mut Lanes, g: &Geometry, a: &Absorption, t: &T
 /// The vector part of one step (see the module docs): draw, geometry, absorption, spin, the
 /// boundary and the write-back, inlined into one function per instruction set; then the absorbed
 /// weight of every lane that deposited some goes into the depth bins (the sums per layer are
-/// handed over when a packet leaves a layer), before any scalar step's deposits.
+/// handed over when a packet leaves a layer), before any scalar step's deposits. The bins'
+/// cells are found, and their cache lines requested, right after the absorption.
 #[inline(always)]
 unsafe fn k_step<K: Kernel>(l: &mut Lanes, photons: u64, launched: &mut u64, tally: &mut Tally) -> Outcome {
     let mut path = k_leave::<K>(l, k_path::<K>(l));
@@ -1075,11 +1076,12 @@ unsafe fn k_step<K: Kernel>(l: &mut Lanes, photons: u64, launched: &mut u64, tal
     let next_free_path = free_path(K::load(&xi[0]));
     let g = k_geometry::<K>(l, &path);
     let a = k_absorb::<K>(l, &g.d, &xi[1]);
+    let cells = tally.deposit_cells([&a.site[0].0, &a.site[1].0, &a.site[2].0]);
     let spun = if l.isotropic { k_spin_isotropic::<K>(&xi[2], &xi[3]) } else { k_spin::<K>(l, &xi[2], &xi[3]) };
     let t = k_boundary::<K>(l, &g, &spun, &xi[4]);
     let o = k_commit::<K>(l, &g, &a, &t, &xi[5], next_free_path);
     l.searched = N16([0; L]);
-    tally.deposit_lanes(o.deposit, &a.dw.0, [&a.site[0].0, &a.site[1].0, &a.site[2].0]);
+    tally.add_deposits(o.deposit, &cells, &a.dw.0);
     o
 }
 

@@ -16,6 +16,21 @@ use crate::simd::L;
 const _: () = assert!(MAX_BINS <= i32::MAX as usize, "bin indices are converted through i32");
 const _: () = assert!(MAX_BINS_2D + MAX_BINS <= u32::MAX as usize, "A(r, z) cells (nr · (nz + 1)) are indexed in u32");
 
+/// Asks for the cache line of `v[i]` ahead of its use: no effect on any value, and none at all
+/// where the instruction set has no prefetch (on x86-64 it is in the baseline, SSE).
+#[inline(always)]
+fn prefetch(v: &[f64], i: usize) {
+    #[cfg(target_arch = "x86_64")]
+    {
+        use std::arch::x86_64::{_mm_prefetch, _MM_HINT_T0};
+        // SAFETY: SSE is in every x86-64 processor (the target's baseline), and a prefetch of any
+        // address is harmless (it never faults or changes memory), so no bounds check.
+        unsafe { _mm_prefetch::<_MM_HINT_T0>(v.as_ptr().wrapping_add(i).cast()) };
+    }
+    #[cfg(not(target_arch = "x86_64"))]
+    let _ = (v, i);
+}
+
 /// ⌊v⌋ for v ≥ 0, capped at `cap` (NaN gives 0; caps are grid sizes, at most `MAX_BINS`).
 #[inline(always)]
 fn bin(v: f64, cap: usize) -> usize {
@@ -202,38 +217,44 @@ impl Tally {
         self.a_layer[layer] += dw;
     }
 
-    /// The depth-binned part of the deposits of the photon lanes in `lanes` (bit j for lane j):
-    /// weight dw[j] at site[j] (x, y, z in mm), as [`Tally::deposit`] without the layer sum. The
-    /// depth bins of all lanes are computed together (one vector operation each).
-    /// With the 2-D arrays, each lane's A(r, z) cell is computed with the depth bins, all lanes
-    /// together (the radii's square roots and both conversions as vector operations), and only the
-    /// additions are made lane by lane: the same cells and the same order of additions as
-    /// [`Tally::deposit`].
+    /// The cells of deposits at the sites `site` (x, y, z in mm) of the sixteen photon lanes: each
+    /// lane's depth bin, or with the 2-D arrays its A(r, z) cell, computed for all lanes together
+    /// (the depth bins, the radii's square roots and the conversions as vector operations), the
+    /// cells of [`Tally::deposit`]. Each cell's cache line is requested at once, so that it has
+    /// arrived when [`Tally::add_deposits`] adds to it at the end of the step.
     #[inline(always)]
-    pub fn deposit_lanes(&mut self, lanes: u32, dw: &[f64; L], site: [&[f64; L]; 3]) {
+    pub fn deposit_cells(&self, site: [&[f64; L]; 3]) -> [u32; L] {
         let (nz, inv_dz) = (self.grid.nz, self.inv_dz);
-        let iz = site[2].map(|z| bin(z * inv_dz, nz));
-        let mut rest = lanes;
-        if !self.record_2d {
-            while rest != 0 {
-                let j = rest.trailing_zeros() as usize;
-                rest &= rest - 1;
-                self.a_z[iz[j]] += dw[j];
-            }
-            return;
-        }
+        let iz = site[2].map(|z| bin(z * inv_dz, nz) as u32);
         let (nr, inv_dr) = (self.grid.nr, self.inv_dr);
-        // ⌊r/dr⌋ capped at nr − 1 (as `deposit_in_bin`), times nz + 1, plus the depth bin (nz for
-        // the overflow): below MAX_BINS_2D + MAX_BINS, so u32 arithmetic, which vectorises.
-        let cell: [u32; L] = std::array::from_fn(|j| {
-            let (x, y) = (site[0][j], site[1][j]);
-            let ir = bin((x * x + y * y).sqrt() * inv_dr, nr - 1) as u32;
-            ir * (nz as u32 + 1) + iz[j] as u32
-        });
+        let (cells, sums) = if self.record_2d {
+            // ⌊r/dr⌋ capped at nr − 1 (as `deposit_in_bin`), times nz + 1, plus the depth bin (nz
+            // for the overflow): below MAX_BINS_2D + MAX_BINS, so u32 arithmetic, which vectorises.
+            let cells = std::array::from_fn(|j| {
+                let (x, y) = (site[0][j], site[1][j]);
+                bin((x * x + y * y).sqrt() * inv_dr, nr - 1) as u32 * (nz as u32 + 1) + iz[j]
+            });
+            (cells, &self.a_rz)
+        } else {
+            (iz, &self.a_z)
+        };
+        for &c in &cells {
+            prefetch(sums, c as usize);
+        }
+        cells
+    }
+
+    /// The depth-binned part of the deposits of the photon lanes in `lanes` (bit j for lane j):
+    /// weight dw[j] into `cells[j]` ([`Tally::deposit_cells`]), as [`Tally::deposit`] without the
+    /// layer sum: the same cells and the same order of additions.
+    #[inline(always)]
+    pub fn add_deposits(&mut self, lanes: u32, cells: &[u32; L], dw: &[f64; L]) {
+        let sums = if self.record_2d { &mut self.a_rz } else { &mut self.a_z };
+        let mut rest = lanes;
         while rest != 0 {
             let j = rest.trailing_zeros() as usize;
             rest &= rest - 1;
-            self.a_rz[cell[j] as usize] += dw[j];
+            sums[cells[j] as usize] += dw[j];
         }
     }
 
@@ -468,7 +489,8 @@ mod tests {
             let site = sites(k);
             let dw: [f64; L] = std::array::from_fn(|j| 1.0 / (1 + j + k) as f64);
             let mask = (0x9e37_79b9_u32.rotate_left(k as u32)) & 0xffff;
-            lanes.deposit_lanes(mask, &dw, [&site[0], &site[1], &site[2]]);
+            let cells = lanes.deposit_cells([&site[0], &site[1], &site[2]]);
+            lanes.add_deposits(mask, &cells, &dw);
             for j in (0..L).filter(|j| mask >> j & 1 == 1) {
                 let (x, y) = (site[0][j], site[1][j]);
                 single.deposit(0, dw[j], site[2][j], || (x * x + y * y).sqrt());
@@ -485,7 +507,8 @@ mod tests {
         let mut t = Tally::new(grid(), 2, true, true);
         let mut s = t.new_photon(2);
         let site = sites(1);
-        t.deposit_lanes(0xffff, &[0.5; L], [&site[0], &site[1], &site[2]]);
+        let cells = t.deposit_cells([&site[0], &site[1], &site[2]]);
+        t.add_deposits(0xffff, &cells, &[0.5; L]);
         t.absorb(&mut s, 1, 0.25, 0.02, || 0.01);
         t.reflect(&mut s, 0.01, 0.0, 0.9, 0.1);
         t.transmit(&mut s, 0.0, 0.03, 0.5, 0.1);
