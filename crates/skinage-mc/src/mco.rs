@@ -295,8 +295,14 @@ fn write_matrix<W: Write>(out: &mut W, key: &str, sym: &str, unit: &str, axis: &
     writeln!(out, "# ...")?;
     writeln!(out, "# {sym}[nr-1][0], [nr-1][1],..[nr-1][{n2}-1]")?;
     writeln!(out, "{key}")?;
+    let mut number = Stack::default();
     for (i, &v) in values.iter().enumerate() {
-        write!(out, "{:>12} ", CExp(v, 4))?;
+        // "%12.4E ": right-aligned in twelve characters, then a space.
+        number.len = 0;
+        number.push_c_e(v, 4).map_err(|_| io::Error::other("a number too long to format"))?;
+        out.write_all(&b"            "[..12usize.saturating_sub(number.len)])?;
+        out.write_all(number.bytes())?;
+        out.write_all(b" ")?;
         if (i + 1) % 5 == 0 {
             writeln!(out)?;
         }
@@ -306,33 +312,20 @@ fn write_matrix<W: Write>(out: &mut W, key: &str, sym: &str, unit: &str, axis: &
 
 /// C's "%12.4E": MCML's format for array values.
 fn e12(x: f64) -> String {
-    format!("{:>12}", CExp(x, 4))
+    format!("{:>12}", c_e(x, 4))
 }
 
 /// C's `printf("%.{prec}E", x)`: mantissa with `prec` decimals, exponent with a sign and at
 /// least two digits (C11 §7.21.6.1).
 pub fn c_e(x: f64, prec: usize) -> String {
-    CExp(x, prec).to_string()
+    let mut s = Stack::default();
+    // (Text beyond the buffer's 48 bytes would be cut; %E of an f64 with a few decimals is short.)
+    let _ = s.push_c_e(x, prec);
+    String::from_utf8_lossy(s.bytes()).into_owned()
 }
 
-/// [`c_e`] as a `Display` (width and alignment apply to the whole number), formatted on the
-/// stack: the arrays' hundreds of thousands of values are written without an allocation each.
-struct CExp(f64, usize);
-
-impl fmt::Display for CExp {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        let mut rust = Stack::default();
-        write!(rust, "{:.*e}", self.1, self.0)?;
-        let s = rust.as_str();
-        let (mantissa, exp) = s.split_once('e').unwrap_or((s, "0"));
-        let exp: i32 = exp.parse().unwrap_or(0);
-        let mut c = Stack::default();
-        write!(c, "{mantissa}E{}{:02}", if exp < 0 { '-' } else { '+' }, exp.abs())?;
-        f.pad(c.as_str())
-    }
-}
-
-/// A short text built on the stack (`fmt::Write`; longer text is an error).
+/// A short text built on the stack (`fmt::Write`; longer text is an error), so that the 2-D
+/// arrays' hundreds of thousands of values are formatted without an allocation each.
 struct Stack {
     bytes: [u8; 48],
     len: usize,
@@ -345,18 +338,43 @@ impl Default for Stack {
 }
 
 impl Stack {
-    fn as_str(&self) -> &str {
-        // Only whole `&str`s are ever appended (`write_str`).
-        std::str::from_utf8(&self.bytes[..self.len]).unwrap_or_default()
+    fn bytes(&self) -> &[u8] {
+        &self.bytes[..self.len]
+    }
+
+    fn push(&mut self, b: &[u8]) -> fmt::Result {
+        let end = self.len + b.len();
+        self.bytes.get_mut(self.len..end).ok_or(fmt::Error)?.copy_from_slice(b);
+        self.len = end;
+        Ok(())
+    }
+
+    /// Appends [`c_e`] of `x`: Rust's `{:.prec$e}` (the correctly rounded digits C's printf gives
+    /// too) with its exponent written C's way, "e-5" as "E-05".
+    fn push_c_e(&mut self, x: f64, prec: usize) -> fmt::Result {
+        let mut rust = Stack::default();
+        write!(rust, "{:.*e}", prec, x)?;
+        let text = rust.bytes();
+        let (mantissa, exp) = match text.iter().position(|&b| b == b'e') {
+            Some(i) => (&text[..i], &text[i + 1..]),
+            None => (text, &b"0"[..]), // inf, NaN
+        };
+        let (sign, digits) = match exp.split_first() {
+            Some((b'-', digits)) => (b'-', digits),
+            _ => (b'+', exp),
+        };
+        self.push(mantissa)?;
+        self.push(&[b'E', sign])?;
+        if digits.len() < 2 {
+            self.push(b"0")?;
+        }
+        self.push(digits)
     }
 }
 
 impl fmt::Write for Stack {
     fn write_str(&mut self, s: &str) -> fmt::Result {
-        let end = self.len + s.len();
-        self.bytes.get_mut(self.len..end).ok_or(fmt::Error)?.copy_from_slice(s.as_bytes());
-        self.len = end;
-        Ok(())
+        self.push(s.as_bytes())
     }
 }
 
