@@ -7,12 +7,29 @@
 
 use std::f64::consts::PI;
 
+use rayon::prelude::*;
+
 use crate::config::{Grid, MAX_BINS, MAX_BINS_2D};
 use crate::result::{Exits, RunResult};
 use crate::simd::L;
 
 const _: () = assert!(MAX_BINS <= i32::MAX as usize, "bin indices are converted through i32");
-const _: () = assert!(MAX_BINS_2D <= u32::MAX as usize, "A(r, z) cells are indexed in u32");
+const _: () = assert!(MAX_BINS_2D + MAX_BINS <= u32::MAX as usize, "A(r, z) cells (nr · (nz + 1)) are indexed in u32");
+
+/// Asks for the cache line of `v[i]` ahead of its use: no effect on any value, and none at all
+/// where the instruction set has no prefetch (on x86-64 it is in the baseline, SSE).
+#[inline(always)]
+fn prefetch(v: &[f64], i: usize) {
+    #[cfg(target_arch = "x86_64")]
+    {
+        use std::arch::x86_64::{_mm_prefetch, _MM_HINT_T0};
+        // SAFETY: SSE is in every x86-64 processor (the target's baseline), and a prefetch of any
+        // address is harmless (it never faults or changes memory), so no bounds check.
+        unsafe { _mm_prefetch::<_MM_HINT_T0>(v.as_ptr().wrapping_add(i).cast()) };
+    }
+    #[cfg(not(target_arch = "x86_64"))]
+    let _ = (v, i);
+}
 
 /// ⌊v⌋ for v ≥ 0, capped at `cap` (NaN gives 0; caps are grid sizes, at most `MAX_BINS`).
 #[inline(always)]
@@ -115,11 +132,15 @@ pub struct Tally {
     record_2d: bool,
     photons: u64,
     a_layer: Vec<f64>,
-    a_z: Vec<f64>, // nz bins then the overflow
+    /// A(z): nz bins then the overflow; summed here only without the 2-D arrays (with them, A(z)
+    /// is A(r, z) summed over the rings, [`Tally::a_z`]).
+    a_z: Vec<f64>,
     rd_r: Vec<f64>, // nr rings then the overflow
     tt_r: Vec<f64>,
     rd_a: Vec<f64>,
     tt_a: Vec<f64>,
+    /// A(r, z): nr rings of nz + 1 depth bins each, the last for the depths beyond the grid (folded
+    /// into bin nz − 1 in the result, as MCML does).
     a_rz: Vec<f64>,
     rd_ra: Vec<f64>,
     tt_ra: Vec<f64>,
@@ -148,7 +169,7 @@ impl Tally {
             tt_r: vec![0.0; nr + 1],
             rd_a: vec![0.0; na],
             tt_a: vec![0.0; na],
-            a_rz: two_d(nr * nz),
+            a_rz: two_d(nr * (nz + 1)),
             rd_ra: two_d(nr * na),
             tt_ra: two_d(nr * na),
             reflected: Moments::default(),
@@ -196,51 +217,70 @@ impl Tally {
         self.a_layer[layer] += dw;
     }
 
-    /// The depth-binned part of the deposits of the photon lanes in `lanes` (bit j for lane j):
-    /// weight dw[j] at site[j] (x, y, z in mm), as [`Tally::deposit`] without the layer sum. The
-    /// depth bins of all lanes are computed together (one vector operation each).
-    /// With the 2-D arrays, each lane's A(r, z) cell is computed with the depth bins, all lanes
-    /// together (the radii's square roots and both conversions as vector operations), and only the
-    /// two sums are added lane by lane: the same cells and the same order of additions as
-    /// [`Tally::deposit`].
+    /// The cells of deposits at the sites `site` (x, y, z in mm) of the sixteen photon lanes: each
+    /// lane's depth bin, or with the 2-D arrays its A(r, z) cell, computed for all lanes together
+    /// (the depth bins, the radii's square roots and the conversions as vector operations), the
+    /// cells of [`Tally::deposit`]. Each cell's cache line is requested at once, so that it has
+    /// arrived when [`Tally::add_deposits`] adds to it at the end of the step.
     #[inline(always)]
-    pub fn deposit_lanes(&mut self, lanes: u32, dw: &[f64; L], site: [&[f64; L]; 3]) {
+    pub fn deposit_cells(&self, site: [&[f64; L]; 3]) -> [u32; L] {
         let (nz, inv_dz) = (self.grid.nz, self.inv_dz);
-        let iz = site[2].map(|z| bin(z * inv_dz, nz));
-        let mut rest = lanes;
-        if !self.record_2d {
-            while rest != 0 {
-                let j = rest.trailing_zeros() as usize;
-                rest &= rest - 1;
-                self.a_z[iz[j]] += dw[j];
-            }
-            return;
-        }
+        let iz = site[2].map(|z| bin(z * inv_dz, nz) as u32);
         let (nr, inv_dr) = (self.grid.nr, self.inv_dr);
-        // ⌊r/dr⌋ capped at nr − 1 (as `deposit_in_bin`), times nz, plus the depth bin capped at
-        // nz − 1: below MAX_BINS_2D, so u32 arithmetic, which vectorises.
-        let cell: [u32; L] = std::array::from_fn(|j| {
-            let (x, y) = (site[0][j], site[1][j]);
-            let ir = bin((x * x + y * y).sqrt() * inv_dr, nr - 1) as u32;
-            ir * nz as u32 + (iz[j] as u32).min(nz as u32 - 1)
-        });
+        let (cells, sums) = if self.record_2d {
+            // ⌊r/dr⌋ capped at nr − 1 (as `deposit_in_bin`), times nz + 1, plus the depth bin (nz
+            // for the overflow): below MAX_BINS_2D + MAX_BINS, so u32 arithmetic, which vectorises.
+            let cells = std::array::from_fn(|j| {
+                let (x, y) = (site[0][j], site[1][j]);
+                bin((x * x + y * y).sqrt() * inv_dr, nr - 1) as u32 * (nz as u32 + 1) + iz[j]
+            });
+            (cells, &self.a_rz)
+        } else {
+            (iz, &self.a_z)
+        };
+        for &c in &cells {
+            prefetch(sums, c as usize);
+        }
+        cells
+    }
+
+    /// The depth-binned part of the deposits of the photon lanes in `lanes` (bit j for lane j):
+    /// weight dw[j] into `cells[j]` ([`Tally::deposit_cells`]), as [`Tally::deposit`] without the
+    /// layer sum: the same cells and the same order of additions.
+    #[inline(always)]
+    pub fn add_deposits(&mut self, lanes: u32, cells: &[u32; L], dw: &[f64; L]) {
+        let sums = if self.record_2d { &mut self.a_rz } else { &mut self.a_z };
+        let mut rest = lanes;
         while rest != 0 {
             let j = rest.trailing_zeros() as usize;
             rest &= rest - 1;
-            self.a_z[iz[j]] += dw[j];
-            self.a_rz[cell[j] as usize] += dw[j];
+            sums[cells[j] as usize] += dw[j];
         }
     }
 
-    /// Weight `dw` into depth bin `iz` (nz for the overflow) and, when recorded, into A(r, z).
+    /// Weight `dw` into depth bin `iz` (nz for the overflow): of A(r, z) when recorded (A(z) is
+    /// then its sum over the rings), else of A(z).
     #[inline(always)]
     fn deposit_in_bin(&mut self, iz: usize, dw: f64, r_mm: impl FnOnce() -> f64) {
-        self.a_z[iz] += dw;
         if self.record_2d {
-            let nz = self.grid.nz;
             let ir = ((r_mm() * self.inv_dr) as usize).min(self.grid.nr - 1);
-            self.a_rz[ir * nz + iz.min(nz - 1)] += dw;
+            self.a_rz[ir * (self.grid.nz + 1) + iz] += dw;
+        } else {
+            self.a_z[iz] += dw;
         }
+    }
+
+    /// A(z), nz bins then the overflow: with the 2-D arrays, A(r, z) summed over the rings
+    /// [WJZ95, Sum2DA()], else the depth bins summed directly.
+    fn a_z(&self) -> Vec<f64> {
+        if !self.record_2d {
+            return self.a_z.clone();
+        }
+        let mut a_z = vec![0.0; self.grid.nz + 1];
+        for ring in self.a_rz.chunks_exact(self.grid.nz + 1) {
+            a_z.iter_mut().zip(ring).for_each(|(a, x)| *a += x);
+        }
+        a_z
     }
 
     /// A packet of weight `w` leaves through the top at (x, y) with exit-angle cosine `cos_exit`
@@ -323,35 +363,43 @@ impl Tally {
     /// Adds the sums of a later batch. Folding batches in index order makes results independent
     /// of how batches were spread over threads.
     pub fn fold(&mut self, o: Tally) {
-        self.fold_ref(&o);
+        self.fold_all(std::slice::from_ref(&o));
     }
 
-    /// [`Tally::fold`] leaving `o` as it is (to be reset and reused).
-    pub fn fold_ref(&mut self, o: &Tally) {
-        self.photons += o.photons;
-        for (a, b) in [
-            (&mut self.a_layer, &o.a_layer),
-            (&mut self.a_z, &o.a_z),
-            (&mut self.rd_r, &o.rd_r),
-            (&mut self.tt_r, &o.tt_r),
-            (&mut self.rd_a, &o.rd_a),
-            (&mut self.tt_a, &o.tt_a),
-            (&mut self.a_rz, &o.a_rz),
-            (&mut self.rd_ra, &o.rd_ra),
-            (&mut self.tt_ra, &o.tt_ra),
-        ] {
-            a.iter_mut().zip(b).for_each(|(x, y)| *x += y);
+    /// Adds the sums of the later batches `later`, in their order, leaving them as they are (to
+    /// be reset and reused): every sum gets their values one after the other, the bits of folding
+    /// them one by one. The arrays' cells are shared out in blocks among the threads of the
+    /// current rayon pool (each cell's additions still in batch order), and each block takes every
+    /// batch's values while it is in cache.
+    pub fn fold_all(&mut self, later: &[Tally]) {
+        /// Cells per block (128 KB of f64).
+        const BLOCK: usize = 1 << 14;
+        fn arrays(t: &Tally) -> [&[f64]; 9] {
+            [&t.a_layer, &t.a_z, &t.rd_r, &t.tt_r, &t.rd_a, &t.tt_a, &t.a_rz, &t.rd_ra, &t.tt_ra].map(Vec::as_slice)
         }
-        self.reflected.fold(&o.reflected);
-        self.transmitted.fold(&o.transmitted);
-        self.absorbed.fold(&o.absorbed);
-        self.roulette.fold(&o.roulette);
-        self.lost += o.lost;
-        if let (Some(e), Some(oe)) = (self.exits.as_mut(), o.exits.as_ref()) {
-            e.top.extend_from_slice(&oe.top);
-            e.radius_mm.extend_from_slice(&oe.radius_mm);
-            e.weight.extend_from_slice(&oe.weight);
-            e.path_mm.extend_from_slice(&oe.path_mm);
+        let sums = [&mut self.a_layer, &mut self.a_z, &mut self.rd_r, &mut self.tt_r, &mut self.rd_a, &mut self.tt_a, &mut self.a_rz, &mut self.rd_ra, &mut self.tt_ra];
+        let parts: Vec<_> = later.iter().map(arrays).collect();
+        for (k, sum) in sums.into_iter().enumerate() {
+            sum.par_chunks_mut(BLOCK).enumerate().for_each(|(b, block)| {
+                let cells = b * BLOCK..b * BLOCK + block.len();
+                for p in &parts {
+                    block.iter_mut().zip(&p[k][cells.clone()]).for_each(|(x, y)| *x += y);
+                }
+            });
+        }
+        for o in later {
+            self.photons += o.photons;
+            self.reflected.fold(&o.reflected);
+            self.transmitted.fold(&o.transmitted);
+            self.absorbed.fold(&o.absorbed);
+            self.roulette.fold(&o.roulette);
+            self.lost += o.lost;
+            if let (Some(e), Some(oe)) = (self.exits.as_mut(), o.exits.as_ref()) {
+                e.top.extend_from_slice(&oe.top);
+                e.radius_mm.extend_from_slice(&oe.radius_mm);
+                e.weight.extend_from_slice(&oe.weight);
+                e.path_mm.extend_from_slice(&oe.path_mm);
+            }
         }
     }
 
@@ -381,6 +429,9 @@ impl Tally {
         let (t_total, t_total_stderr) = self.transmitted.mean_stderr(n);
         let (a_total, a_total_stderr) = self.absorbed.mean_stderr(n);
         let (roulette_gain, roulette_gain_stderr) = self.roulette.mean_stderr(n);
+        let a_z = self.a_z();
+        // A(r, z) per ring cell, the depths beyond the grid folded into the last bin [WJZ95, Drop()].
+        let a_rz = self.a_rz.chunks_exact(nz + 1).flat_map(|ring| (0..nz).map(move |iz| if iz == nz - 1 { ring[iz] + ring[nz] } else { ring[iz] }));
         RunResult {
             photons: n,
             r_specular,
@@ -391,8 +442,8 @@ impl Tally {
             a_total,
             a_total_stderr,
             a_layer: self.a_layer.iter().map(|a| a / nf).collect(),
-            a_z_per_mm: self.a_z[..nz].iter().map(|a| a / (nf * dz)).collect(),
-            a_z_overflow: self.a_z[nz] / nf,
+            a_z_per_mm: a_z[..nz].iter().map(|a| a / (nf * dz)).collect(),
+            a_z_overflow: a_z[nz] / nf,
             rd_r_per_mm2: per_ring(&self.rd_r),
             rd_r_overflow: self.rd_r[nr] / nf,
             tt_r_per_mm2: per_ring(&self.tt_r),
@@ -400,7 +451,7 @@ impl Tally {
             rd_a_per_sr: per_cone(&self.rd_a),
             tt_a_per_sr: per_cone(&self.tt_a),
             // Volume of a ring cell 2π(ir + ½)dr²·dz [WJZ95, ScaleA()].
-            a_rz_per_mm3: (0..self.a_rz.len()).map(|k| self.a_rz[k] / (nf * ring(k / nz) * dz)).collect(),
+            a_rz_per_mm3: a_rz.enumerate().map(|(k, a)| a / (nf * ring(k / nz) * dz)).collect(),
             rd_ra_per_mm2_sr: per_ring_cone(&self.rd_ra),
             tt_ra_per_mm2_sr: per_ring_cone(&self.tt_ra),
             roulette_gain,
@@ -438,7 +489,8 @@ mod tests {
             let site = sites(k);
             let dw: [f64; L] = std::array::from_fn(|j| 1.0 / (1 + j + k) as f64);
             let mask = (0x9e37_79b9_u32.rotate_left(k as u32)) & 0xffff;
-            lanes.deposit_lanes(mask, &dw, [&site[0], &site[1], &site[2]]);
+            let cells = lanes.deposit_cells([&site[0], &site[1], &site[2]]);
+            lanes.add_deposits(mask, &cells, &dw);
             for j in (0..L).filter(|j| mask >> j & 1 == 1) {
                 let (x, y) = (site[0][j], site[1][j]);
                 single.deposit(0, dw[j], site[2][j], || (x * x + y * y).sqrt());
@@ -446,7 +498,7 @@ mod tests {
         }
         let bits = |v: &[f64]| v.iter().map(|x| x.to_bits()).collect::<Vec<_>>();
         assert_eq!(bits(&lanes.a_rz), bits(&single.a_rz));
-        assert_eq!(bits(&lanes.a_z), bits(&single.a_z));
+        assert_eq!(bits(&lanes.a_z()), bits(&single.a_z()));
         assert!(lanes.a_rz.iter().filter(|&&x| x > 0.0).count() > 10, "the sites cover many cells");
     }
 
@@ -455,7 +507,8 @@ mod tests {
         let mut t = Tally::new(grid(), 2, true, true);
         let mut s = t.new_photon(2);
         let site = sites(1);
-        t.deposit_lanes(0xffff, &[0.5; L], [&site[0], &site[1], &site[2]]);
+        let cells = t.deposit_cells([&site[0], &site[1], &site[2]]);
+        t.add_deposits(0xffff, &cells, &[0.5; L]);
         t.absorb(&mut s, 1, 0.25, 0.02, || 0.01);
         t.reflect(&mut s, 0.01, 0.0, 0.9, 0.1);
         t.transmit(&mut s, 0.0, 0.03, 0.5, 0.1);
