@@ -59,7 +59,7 @@ class Subject:
     site
         ``'face'``, ``'forearm'``, ``'hand-back'`` or ``'palm'`` ([IG15] Table 3), or one of the finer sites of
         ``FINER_SITES`` ([Lu25]): ``'cheekbone'``, ``'chin'``, ``'ear-lobe'``, ``'forehead'``, ``'neck'``,
-        ``'nose'``, ``'outer-arm'``, ``'finger'`` (the ring finger's back).
+        ``'nose'``, ``'outer-arm'``, ``'finger'`` (the ring finger).
     xi
         Exposure to external aging agents in [0, 1], the xi of [IG15] Eq. 4 (0 none, 1 full); Table 3
         calls it "skin care". It has no effect at age 30 and below.
