@@ -16,8 +16,8 @@ Method
 - Subjects are split in two by the parity of SHA-256("origin|subject"): the fit sees one half, the
   report is made on the other (held out). A group is (ethnicity, site, sex, age group); it is kept when it
   has >= 20 spectra in all, and it is fitted or reported where its half holds >= 10.
-- The model's Rd(lambda) of each group comes from one reference Monte Carlo run per wavelength and body
-  site at each age (skinage.fit.FitModel), reweighted exactly to the absorption of any candidate values:
+- The model's Rd(lambda) of each group comes from one reference Monte Carlo run per wavelength and Table 3
+  site at each age (skinage.fit.FitModel; a finer site shares its Table 3 site's), reweighted exactly to the absorption of any candidate values:
   every fitted value changes absorption only. The epidermis' phase function (g) changes scattering: it
   is a sourced choice, not fitted.
 - The fitted values minimise sum over groups of ((model - mean) / SD)^2 in L*, a*, b* (scipy
@@ -65,6 +65,12 @@ TREND_SCALES = {"L": 0.5, "R650": 0.005}
 WAVELENGTHS = WAVELENGTHS_NM
 TYPES_FITTED = ("II", "III", "IV", "V", "VI")
 SITES_FITTED = tuple(s for s in SITES if s != "forearm")  # the forearm's factors are 1: the others are relative to it
+
+
+def structure_site(site: str) -> str:
+    """The Table 3 site whose structure ``site`` has (itself for a Table 3 site): whose reference runs it uses."""
+    return FINER_SITES.get(site, site)
+
 
 # The fitted choices: name, bounds (a flat vector <-> the shipped values, see to_values).
 PARAMETERS = [
@@ -172,10 +178,8 @@ class Evaluator:
                  cache: Path | None):
         import pickle
 
-        from skinage.biophysics import Overrides
+        from skinage.biophysics import Baseline, Overrides
         from skinage.fit import FitModel
-
-        from skinage.biophysics import Baseline
 
         self.anisotropy, self.site_thickness_le = anisotropy, dict(site_thickness_le)
         self.seen = {}  # (subject, its baseline) -> (CIELAB, R650)
@@ -213,7 +217,7 @@ class Evaluator:
         # A subject's colour depends on the candidate only through its baseline: a Jacobian column moves a few.
         if (subject, base) not in self.seen:
             bio = biophysics(subject, Overrides(**{f.name: getattr(base, f.name) for f in dataclasses.fields(Baseline)}))
-            fm = self.fit_models[FINER_SITES.get(site, site)]
+            fm = self.fit_models[structure_site(site)]
             mu_a = np.stack([mu_a_per_mm(layer, bio.baseline, fm.wavelength_nm) for layer in bio.layers])
             node = fm.ages.index(age)
             rd, _ = fm.reflectance(node, mu_a)
@@ -369,7 +373,7 @@ def main() -> None:
     groups, trends = measured_groups(df, lab_of)
     print(f"ISSA: {len(df)} spectra kept, {len(groups)} groups of >= {MIN_GROUP}, {len(trends['held_out'])} held-out trend rows "
           f"({time.time() - t0:.0f} s)", flush=True)
-    sites = sorted({FINER_SITES.get(g["model_site"], g["model_site"]) for g in groups})
+    sites = sorted({structure_site(g["model_site"]) for g in groups})
     paper_le = {site: SITE_DEFAULTS[site].thickness_le for site in SITE_THICKNESS_LE}
     paper_eval = Evaluator(sites, 0.0, paper_le, args.photons, args.seed, args.cache)
     calibrated_eval = Evaluator(sites, ANISOTROPY_EPIDERMIS, SITE_THICKNESS_LE, args.photons, args.seed, args.cache)
