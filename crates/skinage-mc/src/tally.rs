@@ -41,6 +41,18 @@ fn bin(v: f64, cap: usize) -> usize {
     unsafe { v.to_int_unchecked::<i32>() as usize }
 }
 
+/// `n` zeros, written into the allocation. `vec![0.0; n]` of a large array maps its pages lazily
+/// to the kernel's shared zero page: the first addition into a cell then faults twice (the read
+/// maps the zero page, the write copies it) and the copy-on-write fault flushes the old mapping
+/// from every other processor running the process, an inter-processor interrupt, costly in a
+/// virtual machine. Written zeros fault each page once, with no flush. (`black_box` keeps the
+/// compiler from turning the written zeros back into a zeroed allocation.)
+fn written_zeros(n: usize) -> Vec<f64> {
+    let mut v = Vec::with_capacity(n);
+    v.resize(n, std::hint::black_box(0.0));
+    v
+}
+
 /// Per-photon sums and their squares, for the means and standard errors.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 struct Moments {
@@ -155,7 +167,7 @@ pub struct Tally {
 impl Tally {
     pub fn new(grid: Grid, n_layers: usize, record_2d: bool, record_exits: bool) -> Self {
         let (nz, nr, na) = (grid.nz, grid.nr, grid.na);
-        let two_d = |n: usize| if record_2d { vec![0.0; n] } else { Vec::new() };
+        let two_d = |n: usize| if record_2d { written_zeros(n) } else { Vec::new() };
         Self {
             grid,
             inv_dz: 1.0 / grid.dz_mm,
