@@ -3,7 +3,8 @@
 # AVX-512 enabled crate-wide (docs/transport.md, "Build"): the engine as of commit c88144e, built
 # for x86-64-v4 with one codegen unit and no LTO, is optimised by rustc into an LLVM module that
 # fails LLVM's own verifier ("Instruction does not dominate all uses!", first broken after the SLP
-# vectorizer), and verifies with the SLP vectorizer's horizontal reductions turned off.
+# vectorizer), and verifies with the SLP vectorizer's horizontal reductions turned off; then the
+# reduced module scripts/llvm-slp-reduced.ll, 88 lines, through the SLP vectorizer alone.
 # Nothing is run, so any x86-64 host will do. Needs the repository's history and rustup's
 # llvm-tools component (`rustup component add llvm-tools`, for `opt`). Two release builds, a minute or two.
 set -euo pipefail
@@ -22,7 +23,7 @@ check() { # $1: a label; $2: RUSTFLAGS besides the target
         cargo build --quiet --release -p skinage-mc --lib)
     local module
     module=$(ls "$target"/release/deps/skinage_mc-*.rcgu.bc | grep -v no-opt)
-    if "$opt" -passes=verify -disable-output "$module" 2>"$work/$1.log"; then
+    if ("$opt" -passes=verify -disable-output "$module") 2>"$work/$1.log"; then
         echo "$1: rustc's optimised module of skinage_mc verifies"
     else
         echo "$1: rustc's optimised module of skinage_mc is broken:"
@@ -31,3 +32,9 @@ check() { # $1: a label; $2: RUSTFLAGS besides the target
 }
 check "default passes" ""
 check "no horizontal SLP reductions" "-C llvm-args=-slp-vectorize-hor=false"
+if ("$opt" -passes=slp-vectorizer,verify -disable-output scripts/llvm-slp-reduced.ll) 2>"$work/reduced.log"; then
+    echo "reduced module: verifies after the SLP vectorizer"
+else
+    echo "reduced module: broken by the SLP vectorizer:"
+    head -3 "$work/reduced.log"
+fi
